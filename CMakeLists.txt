@@ -1,0 +1,73 @@
+cmake_minimum_required(VERSION 3.25)
+project(railvib VERSION 0.1.0 DESCRIPTION "Railway-induced ground vibration toolkit" LANGUAGES CXX)
+
+option(RAILVIB_BUILD_TESTS "Build the Catch2 test suite" ON)
+option(RAILVIB_BUILD_BENCHMARKS "Build the benchmark programs" ON)
+option(RAILVIB_BUILD_EXAMPLES "Build the example programs" ON)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+include(GNUInstallDirs)
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake ${CMAKE_CURRENT_SOURCE_DIR}/plugins/cmake)
+
+# The build tree mirrors the install tree: bin/, lib/, lib/railvib/plugins/.
+# The host finds built-in plugins relative to the core library, so both work.
+set(RAILVIB_PLUGIN_SUBDIR "railvib/plugins")
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+set(RAILVIB_PLUGIN_OUTPUT_DIR ${CMAKE_BINARY_DIR}/lib/${RAILVIB_PLUGIN_SUBDIR})
+set(CMAKE_BUILD_RPATH_USE_ORIGIN ON)
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
+find_package(SuiteSparse REQUIRED COMPONENTS KLU UMFPACK)
+find_package(tomlplusplus REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
+find_package(Threads REQUIRED)
+
+add_library(railvib_warnings INTERFACE)
+target_compile_options(railvib_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+
+include(RailvibPlugin)
+
+add_subdirectory(core)
+add_subdirectory(analysis)
+add_subdirectory(foundations)
+add_subdirectory(integrators)
+add_subdirectory(plugins)
+add_custom_target(railvib_builtin_plugins)
+get_property(_builtin_plugins GLOBAL PROPERTY RAILVIB_BUILTIN_PLUGIN_TARGETS)
+if(_builtin_plugins)
+  add_dependencies(railvib_builtin_plugins ${_builtin_plugins})
+endif()
+add_subdirectory(apps)
+if(RAILVIB_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
+if(RAILVIB_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()
+if(RAILVIB_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+# CMake package: find_package(railvib) gives railvib::core and railvib::analysis.
+include(CMakePackageConfigHelpers)
+set(RAILVIB_CMAKE_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/railvib)
+install(EXPORT railvibTargets NAMESPACE railvib:: DESTINATION ${RAILVIB_CMAKE_INSTALL_DIR})
+configure_package_config_file(cmake/railvibConfig.cmake.in
+  ${CMAKE_BINARY_DIR}/railvibConfig.cmake INSTALL_DESTINATION ${RAILVIB_CMAKE_INSTALL_DIR})
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/railvibConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_BINARY_DIR}/railvibConfig.cmake ${CMAKE_BINARY_DIR}/railvibConfigVersion.cmake
+  cmake/FindSuiteSparse.cmake plugins/cmake/RailvibPlugin.cmake
+  DESTINATION ${RAILVIB_CMAKE_INSTALL_DIR})

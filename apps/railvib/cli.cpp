@@ -1,0 +1,31 @@
+#include "cli.hpp"
+
+#include <iostream>
+
+namespace railvib::cli {
+
+void add_study_options(po::options_description& options, po::positional_options_description& positional,
+                       StudyArgs& args, const char* default_output) {
+  options.add_options()
+    ("study", po::value<std::filesystem::path>(&args.study)->required(), "study file (TOML, format 1)")
+    ("output,o", po::value<std::filesystem::path>(&args.output)->default_value(default_output),
+     "output folder; written only when the command succeeds")
+    ("set", po::value<std::vector<std::string>>(&args.overrides)->composing(),
+     "override a study key, e.g. --set track.sleepers=80 (repeatable)");
+  positional.add("study", 1);
+}
+
+bool parse(int argc, char** argv, const std::string& usage, const std::string& description,
+           po::options_description& options, const po::positional_options_description& positional) {
+  options.add_options()("help,h", "show this help");
+  po::variables_map vm;
+  po::store(po::command_line_parser(argc, argv).options(options).positional(positional).run(), vm);
+  if (vm.count("help")) {
+    std::cout << "usage: " << usage << "\n\n" << description << "\n\n" << options << "\n";
+    return false;
+  }
+  po::notify(vm);
+  return true;
+}
+
+}  // namespace railvib::cli

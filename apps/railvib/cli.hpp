@@ -1,0 +1,39 @@
+#pragma once
+// Shared pieces of the `railvib` commands: option parsing with --help, the
+// study/-o/--set options, and the exit-code policy (0 success, 1 failure with
+// a message, 2 usage error).
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <boost/program_options.hpp>
+
+namespace railvib::cli {
+
+namespace po = boost::program_options;
+
+/// A sub-command: `railvib NAME …`. `run` gets argv with argv[0] = NAME.
+struct Command {
+  const char* name;
+  const char* summary;
+  int (*run)(int argc, char** argv);
+};
+
+/// The options every study command shares.
+struct StudyArgs {
+  std::filesystem::path study;
+  std::filesystem::path output;
+  std::vector<std::string> overrides;
+};
+
+/// Adds STUDY (positional), -o/--output and --set to `options`.
+void add_study_options(po::options_description& options, po::positional_options_description& positional,
+                       StudyArgs& args, const char* default_output);
+
+/// Parses argv; returns false after printing help when --help was given.
+/// Throws po::error on a usage error.
+bool parse(int argc, char** argv, const std::string& usage, const std::string& description,
+           po::options_description& options, const po::positional_options_description& positional);
+
+}  // namespace railvib::cli

@@ -1,0 +1,80 @@
+// railvib receptance STUDY -o DIR: direct and cross track receptance.
+#include <cmath>
+#include <fstream>
+#include <iostream>
+
+#include <railvib/io/csv.hpp>
+#include <railvib/io/gnuplot.hpp>
+#include <railvib/io/output_dir.hpp>
+#include <railvib/study/study.hpp>
+#include <railvib/track/receptance.hpp>
+
+#include "cli.hpp"
+
+namespace railvib::cli {
+
+namespace {
+
+void write_plot(io::OutputDir& out, const std::string& title) {
+  std::ofstream gp(out.file("receptance.gp"));
+  gp << "# Track receptance (DESIGN section 3): magnitude in dB re 1 m/N and phase.\n"
+        "set terminal pngcairo size 900,800 noenhanced font ',10'\n"
+        "set output 'receptance.png'\n"
+        "set datafile separator ','\n"
+        "set multiplot layout 2,1 title " << io::gnuplot_quote(title) << "\n"
+        "set grid\nset key top right\n"
+        "set ylabel 'receptance [dB re 1 m/N]'\n"
+        "plot 'receptance.csv' skip 1 using 1:(20*log10(sqrt($2**2+$3**2))) with lines lw 2 title 'direct', \\\n"
+        "     '' skip 1 using 1:(20*log10(sqrt($4**2+$5**2))) with lines lw 2 dt 2 title 'cross'\n"
+        "set xlabel 'frequency [Hz]'\nset ylabel 'phase [deg]'\nset yrange [-180:180]\nset ytics 45\n"
+        "plot 'receptance.csv' skip 1 using 1:(180/pi*atan2($3,$2)) with lines lw 2 title 'direct', \\\n"
+        "     '' skip 1 using 1:(180/pi*atan2($5,$4)) with lines lw 2 dt 2 title 'cross'\n"
+        "unset multiplot\n";
+}
+
+}  // namespace
+
+int run_receptance(int argc, char** argv) {
+  po::options_description options("options");
+  po::positional_options_description positional;
+  StudyArgs args;
+  int threads = 0;
+  bool plot = true;
+  add_study_options(options, positional, args, "receptance-out");
+  options.add_options()
+    ("threads", po::value<int>(&threads)->default_value(0), "worker threads (0: all cores when it pays)")
+    ("no-plot", po::bool_switch()->notifier([&](bool v) { plot = !v; }), "skip the PNG plot");
+  if (!parse(argc, argv, "railvib receptance STUDY [-o DIR] [--set key=value]...",
+             "Direct and cross receptance of the track (force on the rail above the central\n"
+             "sleeper; cross: displacement above the next sleeper), f_min..f_max of [receptance].\n"
+             "Writes receptance.csv (m/N, complex, e^{+i w t}) and receptance.png.",
+             options, positional)) {
+    return 0;
+  }
+  const Study study = load_study(args.study, args.overrides);
+  const track::TrackModel model(study.require_track(), study.require_foundation());
+  const auto f = study.require_receptance().frequencies_hz();
+  const track::Receptance r = track::track_receptance(model, f, threads);
+
+  io::OutputDir out(args.output);
+  io::CsvWriter csv(out.file("receptance.csv"), {"frequency_hz", "direct_re", "direct_im", "cross_re", "cross_im"});
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    const double row[5] = {f[i], r.direct_m_per_n[i].real(), r.direct_m_per_n[i].imag(), r.cross_m_per_n[i].real(),
+                           r.cross_m_per_n[i].imag()};
+    if (!std::isfinite(row[1]) || !std::isfinite(row[3])) throw NumericalError("receptance is not finite at " + std::to_string(f[i]) + " Hz");
+    csv.row(row, 5);
+  }
+  csv.close();
+  if (plot) {
+    write_plot(out, study.title + " - " + study.foundation->model + " foundation");
+    std::string why;
+    if (!io::run_gnuplot(out.file("receptance.gp"), out.staging(), why)) std::cerr << "railvib receptance: warning: " << why << "\n";
+    else (void)out.file("receptance.png");
+  }
+  out.commit();
+  std::cout << "receptance: " << f.size() << " frequencies, " << model.dofs() << " track DOFs -> "
+            << out.target().string() << "\n";
+  return 0;
+}
+
+}  // namespace railvib::cli

@@ -1,0 +1,61 @@
+#pragma once
+// PluginLoader: finds, checks and loads railvib plugins (DESIGN §2).
+//
+// Search order for a plugin named NAME (file railvib_plugin_NAME.so):
+//   1. the folders of the RAILVIB_PLUGIN_PATH environment variable (':'-separated),
+//   2. the study's `plugin_path` folders,
+//   3. the built-in folder: <folder of librailvib_core>/railvib/plugins (the
+//      build tree mirrors the install tree, so this holds in both).
+// The first file found wins. The loader checks the ABI version, the kind and
+// the name in the descriptor; every object it makes keeps its library loaded.
+// Failures throw PluginError with every path tried and the names available.
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <railvib/core/parameters.hpp>
+#include <railvib/plugin/foundation.hpp>
+#include <railvib/plugin/integrator.hpp>
+
+namespace railvib {
+
+struct PluginInfo {
+  std::string kind;
+  std::string name;
+  std::string version;
+  std::string summary;
+  std::filesystem::path path;
+};
+
+class PluginLoader {
+ public:
+  /// `study_paths`: the study's plugin_path, already resolved.
+  explicit PluginLoader(std::vector<std::filesystem::path> study_paths = {});
+
+  [[nodiscard]] const std::vector<std::filesystem::path>& search_path() const noexcept { return path_; }
+
+  /// Every loadable plugin on the search path (first of each name). Files that
+  /// look like plugins but fail to load are described in `problems`.
+  [[nodiscard]] std::vector<PluginInfo> list(std::vector<std::string>* problems = nullptr) const;
+
+  /// Makes a foundation / integrator from its study-file section. Parameter
+  /// errors come back as InputError; load errors as PluginError.
+  [[nodiscard]] std::shared_ptr<Foundation> make_foundation(const std::string& name,
+                                                            const Parameters& parameters) const;
+  [[nodiscard]] std::shared_ptr<Integrator> make_integrator(const std::string& name,
+                                                            const Parameters& parameters) const;
+
+  /// The built-in plugin folder next to the core library.
+  [[nodiscard]] static std::filesystem::path builtin_dir();
+
+  /// File name of the plugin called `name`.
+  [[nodiscard]] static std::string file_name(const std::string& name);
+
+ private:
+  [[nodiscard]] std::shared_ptr<void> make(plugin::Kind kind, const std::string& name,
+                                           const Parameters& parameters) const;
+  std::vector<std::filesystem::path> path_;
+};
+
+}  // namespace railvib

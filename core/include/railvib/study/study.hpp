@@ -1,0 +1,57 @@
+#pragma once
+// Study: a whole study file (format 1, DESIGN §5) read and checked at once.
+// Every section present is parsed and validated when the study is loaded,
+// so a typo anywhere fails every command, at its own file:line:column. A
+// module that adds a section adds one optional member and one reader call.
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <railvib/host/plugin_loader.hpp>
+#include <railvib/study/document.hpp>
+#include <railvib/track/track_config.hpp>
+
+namespace railvib {
+
+/// [foundation]: the plugin name and its own parameters.
+struct FoundationSpec {
+  std::string model;
+  SourceLocation where;
+  Parameters parameters;
+};
+
+/// [receptance]: the frequency grid, f_min..f_max in steps of f_step (Hz).
+struct ReceptanceConfig {
+  double f_min_hz = 1.0;
+  double f_max_hz = 200.0;
+  double f_step_hz = 0.5;
+  [[nodiscard]] std::vector<double> frequencies_hz() const;
+};
+
+struct Study {
+  std::shared_ptr<study::Document> document;
+  std::string title;
+  std::vector<std::filesystem::path> plugin_path;  ///< resolved against the study's folder
+  std::optional<track::TrackConfig> track;
+  std::optional<FoundationSpec> foundation;
+  std::optional<ReceptanceConfig> receptance;
+  std::shared_ptr<const Foundation> foundation_model;  ///< made at load time (validates [foundation])
+
+  [[nodiscard]] const std::filesystem::path& file() const { return document->file(); }
+  [[nodiscard]] PluginLoader plugin_loader() const { return PluginLoader(plugin_path); }
+
+  /// The section, or an InputError naming the study file and the section.
+  [[nodiscard]] const track::TrackConfig& require_track() const;
+  [[nodiscard]] const ReceptanceConfig& require_receptance() const;
+  [[nodiscard]] std::shared_ptr<const Foundation> require_foundation() const;
+};
+
+/// Loads and validates a study; `overrides` are "dotted.key=value" strings.
+[[nodiscard]] Study load_study(const std::filesystem::path& file, const std::vector<std::string>& overrides = {});
+/// Same from TOML text (tests); `name` stands for the file name.
+[[nodiscard]] Study parse_study(const std::string& text, const std::string& name,
+                                const std::vector<std::string>& overrides = {});
+
+}  // namespace railvib

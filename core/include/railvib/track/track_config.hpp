@@ -1,0 +1,41 @@
+#pragma once
+// Track description as given in a study file ([track], DESIGN §4–5).
+// Rail and railpad values are per rail / per rail seat; the model condenses
+// both rails (2·E·I, 2·ρ·A, 2·k_p, 2·c_p). Sleeper and ballast values are per
+// sleeper.
+#include <railvib/study/document.hpp>
+
+namespace railvib::track {
+
+struct RailProperties {
+  double E_pa = 210e9;
+  double I_m4 = 3055e-8;
+  double rho_kg_m3 = 7850;
+  double A_m2 = 63.9e-4;
+};
+
+/// A spring and a dashpot in parallel.
+struct KelvinElement {
+  double k_n_m = 0;
+  double c_ns_m = 0;
+};
+
+struct TrackConfig {
+  int sleepers = 160;
+  double spacing_m = 0.6;
+  int elements_per_bay = 2;
+  RailProperties rail;            ///< one rail
+  KelvinElement railpad{120e6, 4e3};  ///< one rail seat
+  double sleeper_mass_kg = 150;
+  double sleeper_length_m = 0;    ///< across the track; 0 = not given
+  double sleeper_width_m = 0;     ///< along the track; 0 = not given
+  KelvinElement ballast{47e6, 72e3};  ///< per sleeper
+  /// Sleepers at each end over which the support stiffens smoothly towards
+  /// the rigid track beyond (see docs/track-model.md).
+  int transition_sleepers = 10;
+};
+
+/// Reads [track] (and its sub-tables); every value is checked.
+TrackConfig read_track_config(const study::Table& track);
+
+}  // namespace railvib::track

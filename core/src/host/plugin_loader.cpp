@@ -1,0 +1,174 @@
+#include <railvib/host/plugin_loader.hpp>
+
+#include <dlfcn.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <set>
+#include <sstream>
+
+namespace railvib {
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr const char* kPrefix = "railvib_plugin_";
+constexpr const char* kSuffix = ".so";
+
+struct Library {
+  std::shared_ptr<void> handle;
+  const railvib_plugin_descriptor* descriptor = nullptr;
+};
+
+// Opens a library and validates its descriptor; throws PluginError.
+Library open_library(const fs::path& file) {
+  dlerror();
+  void* raw = dlopen(file.c_str(), RTLD_NOW | RTLD_LOCAL);
+  if (raw == nullptr) {
+    const char* err = dlerror();
+    throw PluginError("cannot load '" + file.string() + "': " + (err ? err : "unknown dlopen error"));
+  }
+  std::shared_ptr<void> handle(raw, [](void* h) { dlclose(h); });
+  void* sym = dlsym(raw, RAILVIB_PLUGIN_ENTRY_SYMBOL);
+  if (sym == nullptr) {
+    throw PluginError("'" + file.string() + "' is not a railvib plugin: it exports no '" RAILVIB_PLUGIN_ENTRY_SYMBOL "'");
+  }
+  auto entry = reinterpret_cast<railvib_plugin_entry_fn>(sym);
+  const railvib_plugin_descriptor* d = entry();
+  if (d == nullptr) throw PluginError("'" + file.string() + "': plugin entry returned no descriptor");
+  if (d->abi_version != plugin::kAbiVersion) {
+    throw PluginError("'" + file.string() + "' was built for plugin ABI " + std::to_string(d->abi_version) +
+                      ", this railvib uses ABI " + std::to_string(plugin::kAbiVersion) + ": rebuild the plugin");
+  }
+  if (d->name == nullptr || d->create == nullptr || d->destroy == nullptr) {
+    throw PluginError("'" + file.string() + "': incomplete plugin descriptor");
+  }
+  return Library{handle, d};
+}
+
+std::string name_from_file(const fs::path& p) {
+  const std::string f = p.filename().string();
+  const std::string pre = kPrefix;
+  const std::string suf = kSuffix;
+  if (f.size() <= pre.size() + suf.size() || f.compare(0, pre.size(), pre) != 0 ||
+      f.compare(f.size() - suf.size(), suf.size(), suf) != 0) {
+    return {};
+  }
+  return f.substr(pre.size(), f.size() - pre.size() - suf.size());
+}
+
+}  // namespace
+
+fs::path PluginLoader::builtin_dir() {
+  Dl_info info{};
+  if (dladdr(reinterpret_cast<void*>(&PluginLoader::builtin_dir), &info) == 0 || info.dli_fname == nullptr) {
+    return {};
+  }
+  std::error_code ec;
+  fs::path lib = fs::weakly_canonical(fs::path(info.dli_fname), ec);
+  return lib.parent_path() / "railvib" / "plugins";
+}
+
+std::string PluginLoader::file_name(const std::string& name) { return kPrefix + name + kSuffix; }
+
+PluginLoader::PluginLoader(std::vector<fs::path> study_paths) {
+  if (const char* env = std::getenv("RAILVIB_PLUGIN_PATH")) {
+    std::stringstream ss(env);
+    std::string item;
+    while (std::getline(ss, item, ':')) {
+      if (!item.empty()) path_.emplace_back(item);
+    }
+  }
+  for (auto& p : study_paths) path_.push_back(std::move(p));
+  if (auto b = builtin_dir(); !b.empty()) path_.push_back(b);
+}
+
+std::vector<PluginInfo> PluginLoader::list(std::vector<std::string>* problems) const {
+  std::vector<PluginInfo> out;
+  std::set<std::string> seen;
+  for (const auto& dir : path_) {
+    std::error_code ec;
+    if (!fs::is_directory(dir, ec)) continue;
+    std::vector<fs::path> files;
+    for (const auto& e : fs::directory_iterator(dir, ec)) {
+      if (!name_from_file(e.path()).empty()) files.push_back(e.path());
+    }
+    std::sort(files.begin(), files.end());
+    for (const auto& f : files) {
+      const std::string name = name_from_file(f);
+      if (seen.count(name)) continue;
+      try {
+        Library lib = open_library(f);
+        seen.insert(name);
+        out.push_back(PluginInfo{plugin::kind_name(lib.descriptor->kind), lib.descriptor->name,
+                                 lib.descriptor->version ? lib.descriptor->version : "?",
+                                 lib.descriptor->summary ? lib.descriptor->summary : "", f});
+      } catch (const PluginError& e) {
+        if (problems) problems->push_back(e.what());
+      }
+    }
+  }
+  return out;
+}
+
+std::shared_ptr<void> PluginLoader::make(plugin::Kind kind, const std::string& name,
+                                         const Parameters& parameters) const {
+  const char* kind_str = plugin::kind_name(static_cast<int>(kind));
+  std::vector<std::string> tried;
+  for (const auto& dir : path_) {
+    const fs::path file = dir / file_name(name);
+    tried.push_back(file.string());
+    std::error_code ec;
+    if (!fs::exists(file, ec)) continue;
+    Library lib = open_library(file);
+    const auto* d = lib.descriptor;
+    if (d->kind != static_cast<int>(kind)) {
+      throw PluginError("plugin '" + name + "' (" + file.string() + ") is a " + plugin::kind_name(d->kind) +
+                        " plugin, not a " + kind_str + " plugin");
+    }
+    if (name != d->name) {
+      throw PluginError("'" + file.string() + "' calls itself '" + d->name + "', expected '" + name + "'");
+    }
+    void* object = nullptr;
+    try {
+      object = d->create(&parameters);
+    } catch (const InputError&) {
+      throw;
+    } catch (const std::exception& e) {
+      throw PluginError(std::string(kind_str) + " plugin '" + name + "' (" + file.string() + ") failed: " + e.what());
+    } catch (...) {
+      throw PluginError(std::string(kind_str) + " plugin '" + name + "' (" + file.string() +
+                        ") failed with an unknown exception");
+    }
+    if (object == nullptr) {
+      throw PluginError(std::string(kind_str) + " plugin '" + name + "' (" + file.string() + ") made no object");
+    }
+    parameters.require_all_used();
+    auto destroy = d->destroy;
+    auto handle = lib.handle;
+    return std::shared_ptr<void>(object, [destroy, handle](void* o) { destroy(o); });
+  }
+  std::ostringstream msg;
+  msg << "no " << kind_str << " plugin named '" << name << "'.\n  searched:";
+  for (const auto& t : tried) msg << "\n    " << t;
+  std::string available;
+  for (const auto& info : list()) {
+    if (info.kind == kind_str) available += (available.empty() ? "" : ", ") + info.name;
+  }
+  msg << "\n  available " << kind_str << " plugins: " << (available.empty() ? "(none)" : available);
+  msg << "\n  (set RAILVIB_PLUGIN_PATH or the study's plugin_path to add folders)";
+  throw PluginError(msg.str());
+}
+
+std::shared_ptr<Foundation> PluginLoader::make_foundation(const std::string& name, const Parameters& parameters) const {
+  auto obj = make(plugin::Kind::foundation, name, parameters);
+  // The object was made as a Foundation* (see RAILVIB_DEFINE_PLUGIN_).
+  return std::shared_ptr<Foundation>(obj, static_cast<Foundation*>(obj.get()));
+}
+
+std::shared_ptr<Integrator> PluginLoader::make_integrator(const std::string& name, const Parameters& parameters) const {
+  auto obj = make(plugin::Kind::integrator, name, parameters);
+  return std::shared_ptr<Integrator>(obj, static_cast<Integrator*>(obj.get()));
+}
+
+}  // namespace railvib

@@ -1,0 +1,293 @@
+#include <railvib/study/document.hpp>
+
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include <toml++/toml.h>
+
+namespace railvib::study {
+namespace fs = std::filesystem;
+
+struct Document::Impl {
+  toml::table root;
+  std::map<const toml::table*, std::set<std::string>> used;
+  std::map<const toml::node*, std::string> overridden;  // node -> "--set key"
+};
+
+namespace {
+
+const toml::table* as_table(const void* p) { return static_cast<const toml::table*>(p); }
+
+SourceLocation location_of(const Document::Impl& impl, const std::string& file, const toml::node* node) {
+  if (node == nullptr) return {file, 0, 0};
+  if (auto it = impl.overridden.find(node); it != impl.overridden.end()) return {it->second, 0, 0};
+  const auto& src = node->source();
+  return {file, static_cast<int>(src.begin.line), static_cast<int>(src.begin.column)};
+}
+
+std::string type_name(const toml::node& n) {
+  switch (n.type()) {
+    case toml::node_type::table: return "a table";
+    case toml::node_type::array: return "an array";
+    case toml::node_type::string: return "a string";
+    case toml::node_type::integer: return "an integer";
+    case toml::node_type::floating_point: return "a float";
+    case toml::node_type::boolean: return "a boolean";
+    default: return "a date/time";
+  }
+}
+
+std::string fmt(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+void apply_override(Document::Impl& impl, const std::string& assignment) {
+  const auto eq = assignment.find('=');
+  const SourceLocation where{"--set " + assignment, 0, 0};
+  if (eq == std::string::npos || eq == 0) {
+    throw InputError(where, "", "expected key=value, e.g. --set track.sleepers=80");
+  }
+  std::string key = assignment.substr(0, eq);
+  std::string value = assignment.substr(eq + 1);
+  std::vector<std::string> parts;
+  {
+    std::stringstream ss(key);
+    std::string p;
+    while (std::getline(ss, p, '.')) {
+      if (p.empty()) throw InputError(where, key, "empty component in dotted key");
+      parts.push_back(p);
+    }
+  }
+  toml::table parsed;
+  try {
+    parsed = toml::parse("v = " + value);
+  } catch (const toml::parse_error&) {
+    parsed = toml::table{};
+    parsed.insert("v", value);  // a bare word is a string
+  }
+  toml::table* t = &impl.root;
+  for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
+    toml::node* child = t->get(parts[i]);
+    if (child == nullptr) {
+      t->insert(parts[i], toml::table{});
+      child = t->get(parts[i]);
+    }
+    if (!child->is_table()) throw InputError(where, key, "'" + parts[i] + "' is not a table");
+    t = child->as_table();
+  }
+  t->insert_or_assign(parts.back(), *parsed.get("v"));
+  impl.overridden[t->get(parts.back())] = "--set " + key;
+}
+
+}  // namespace
+
+Document::Document() : impl_(std::make_unique<Impl>()) {}
+Document::~Document() = default;
+
+std::shared_ptr<Document> Document::parse(const std::string& text, const std::string& name,
+                                          const std::vector<std::string>& overrides) {
+  std::shared_ptr<Document> doc(new Document());
+  doc->file_ = name;
+  try {
+    doc->impl_->root = toml::parse(text, name);
+  } catch (const toml::parse_error& e) {
+    const auto& src = e.source();
+    throw InputError({name, static_cast<int>(src.begin.line), static_cast<int>(src.begin.column)}, "",
+                     std::string("TOML syntax error: ") + std::string(e.description()));
+  }
+  for (const auto& o : overrides) apply_override(*doc->impl_, o);
+  return doc;
+}
+
+std::shared_ptr<Document> Document::load(const fs::path& file, const std::vector<std::string>& overrides) {
+  std::error_code ec;
+  if (!fs::is_regular_file(file, ec)) throw InputError({file.string(), 0, 0}, "", "cannot read study file (no such file)");
+  std::ifstream in(file);
+  if (!in) throw InputError({file.string(), 0, 0}, "", "cannot open study file");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return parse(ss.str(), file.string(), overrides);
+}
+
+fs::path Document::resolve(const fs::path& p) const {
+  if (p.is_absolute()) return p;
+  return fs::absolute(file_).parent_path() / p;
+}
+
+Table Document::root() const { return Table(shared_from_this(), &impl_->root, ""); }
+
+// ---- Table ---------------------------------------------------------------
+
+bool Table::has(const std::string& key) const { return as_table(node_)->contains(key); }
+
+SourceLocation Table::where(const std::string& key) const {
+  const toml::node* n = as_table(node_)->get(key);
+  if (n == nullptr) return where();
+  return location_of(*doc_->impl_, doc_->file_.string(), n);
+}
+
+SourceLocation Table::where() const { return location_of(*doc_->impl_, doc_->file_.string(), as_table(node_)); }
+
+void Table::fail(const std::string& key, const std::string& reason) const {
+  throw InputError(where(key), qualified(key), reason);
+}
+
+const void* Table::get(const std::string& key) const {
+  const toml::node* n = as_table(node_)->get(key);
+  if (n != nullptr) doc_->impl_->used[as_table(node_)].insert(key);
+  return n;
+}
+
+static double node_number(const Table& t, const std::string& key, const toml::node& n) {
+  double v = 0;
+  if (auto i = n.as_integer()) v = static_cast<double>(i->get());
+  else if (auto f = n.as_floating_point()) v = f->get();
+  else t.fail(key, "must be a number, got " + type_name(n));
+  if (!std::isfinite(v)) t.fail(key, "must be finite");
+  return v;
+}
+
+double Table::number(const std::string& key) const {
+  auto n = static_cast<const toml::node*>(get(key));
+  if (n == nullptr) throw InputError(where(), qualified(key), "missing: expected a number");
+  return node_number(*this, key, *n);
+}
+double Table::number_or(const std::string& key, double fallback) const {
+  auto n = static_cast<const toml::node*>(get(key));
+  return n ? node_number(*this, key, *n) : fallback;
+}
+std::optional<double> Table::optional_number(const std::string& key) const {
+  auto n = static_cast<const toml::node*>(get(key));
+  if (!n) return std::nullopt;
+  return node_number(*this, key, *n);
+}
+double Table::positive(const std::string& key) const {
+  const double v = number(key);
+  if (!(v > 0)) fail(key, "must be > 0 (got " + fmt(v) + ")");
+  return v;
+}
+double Table::positive_or(const std::string& key, double fallback) const {
+  if (!has(key)) return fallback;
+  return positive(key);
+}
+double Table::non_negative_or(const std::string& key, double fallback) const {
+  const double v = number_or(key, fallback);
+  if (!(v >= 0)) fail(key, "must be >= 0 (got " + fmt(v) + ")");
+  return v;
+}
+std::int64_t Table::integer(const std::string& key) const {
+  auto n = static_cast<const toml::node*>(get(key));
+  if (n == nullptr) throw InputError(where(), qualified(key), "missing: expected an integer");
+  if (auto i = n->as_integer()) return i->get();
+  fail(key, "must be an integer, got " + type_name(*n));
+}
+std::int64_t Table::integer_or(const std::string& key, std::int64_t fallback) const {
+  return has(key) ? integer(key) : fallback;
+}
+bool Table::boolean_or(const std::string& key, bool fallback) const {
+  auto n = static_cast<const toml::node*>(get(key));
+  if (n == nullptr) return fallback;
+  if (auto b = n->as_boolean()) return b->get();
+  fail(key, "must be true or false, got " + type_name(*n));
+}
+std::string Table::string(const std::string& key) const {
+  auto n = static_cast<const toml::node*>(get(key));
+  if (n == nullptr) throw InputError(where(), qualified(key), "missing: expected a string");
+  if (auto s = n->as_string()) return s->get();
+  fail(key, "must be a string, got " + type_name(*n));
+}
+std::string Table::string_or(const std::string& key, const std::string& fallback) const {
+  return has(key) ? string(key) : fallback;
+}
+std::vector<double> Table::numbers(const std::string& key) const {
+  auto n = static_cast<const toml::node*>(get(key));
+  if (n == nullptr) throw InputError(where(), qualified(key), "missing: expected an array of numbers");
+  auto arr = n->as_array();
+  if (arr == nullptr) fail(key, "must be an array of numbers, got " + type_name(*n));
+  std::vector<double> out;
+  out.reserve(arr->size());
+  for (const auto& e : *arr) out.push_back(node_number(*this, key, e));
+  return out;
+}
+std::vector<std::string> Table::strings(const std::string& key) const {
+  auto n = static_cast<const toml::node*>(get(key));
+  if (n == nullptr) throw InputError(where(), qualified(key), "missing: expected an array of strings");
+  auto arr = n->as_array();
+  if (arr == nullptr) fail(key, "must be an array of strings, got " + type_name(*n));
+  std::vector<std::string> out;
+  for (const auto& e : *arr) {
+    auto s = e.as_string();
+    if (s == nullptr) fail(key, "must be an array of strings");
+    out.push_back(s->get());
+  }
+  return out;
+}
+Table Table::table(const std::string& key) const {
+  auto t = optional_table(key);
+  if (!t) throw InputError(where(), qualified(key), "missing: expected a table [" + qualified(key) + "]");
+  return *t;
+}
+std::optional<Table> Table::optional_table(const std::string& key) const {
+  auto n = static_cast<const toml::node*>(get(key));
+  if (n == nullptr) return std::nullopt;
+  auto t = n->as_table();
+  if (t == nullptr) fail(key, "must be a table, got " + type_name(*n));
+  return Table(doc_, t, qualified(key));
+}
+std::vector<Table> Table::tables(const std::string& key) const {
+  auto n = static_cast<const toml::node*>(get(key));
+  if (n == nullptr) throw InputError(where(), qualified(key), "missing: expected an array of tables");
+  auto arr = n->as_array();
+  if (arr == nullptr) fail(key, "must be an array of tables, got " + type_name(*n));
+  std::vector<Table> out;
+  for (std::size_t i = 0; i < arr->size(); ++i) {
+    auto t = (*arr)[i].as_table();
+    if (t == nullptr) fail(key, "element " + std::to_string(i) + " must be a table");
+    out.push_back(Table(doc_, t, qualified(key) + "[" + std::to_string(i) + "]"));
+  }
+  return out;
+}
+
+Parameters Table::parameters(const std::vector<std::string>& skip) const {
+  Parameters p(name_, where());
+  for (const auto& [k, node] : *as_table(node_)) {
+    const std::string key(k.str());
+    bool skipped = false;
+    for (const auto& s : skip) skipped = skipped || s == key;
+    if (skipped) continue;
+    get(key);
+    const SourceLocation w = location_of(*doc_->impl_, doc_->file_.string(), &node);
+    if (auto b = node.as_boolean()) p.set(key, b->get(), w);
+    else if (auto i = node.as_integer()) p.set(key, i->get(), w);
+    else if (auto f = node.as_floating_point()) p.set(key, f->get(), w);
+    else if (auto s = node.as_string()) p.set(key, s->get(), w);
+    else if (auto a = node.as_array()) {
+      std::vector<double> v;
+      for (const auto& e : *a) v.push_back(node_number(*this, key, e));
+      p.set(key, v, w);
+    } else {
+      fail(key, "must be a number, string, boolean or array of numbers, got " + type_name(node));
+    }
+  }
+  return p;
+}
+
+void Table::finish() const {
+  const auto& used = doc_->impl_->used[as_table(node_)];
+  for (const auto& [k, node] : *as_table(node_)) {
+    const std::string key(k.str());
+    if (used.count(key) == 0) {
+      std::string known;
+      for (const auto& u : used) known += (known.empty() ? "" : ", ") + u;
+      throw InputError(location_of(*doc_->impl_, doc_->file_.string(), &node), qualified(key),
+                       "unknown key" + (known.empty() ? std::string() : " (known here: " + known + ")"));
+    }
+  }
+}
+
+}  // namespace railvib::study

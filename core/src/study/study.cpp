@@ -1,0 +1,75 @@
+#include <railvib/study/study.hpp>
+
+#include <cmath>
+
+namespace railvib {
+
+std::vector<double> ReceptanceConfig::frequencies_hz() const {
+  std::vector<double> f;
+  const auto n = static_cast<long>(std::floor((f_max_hz - f_min_hz) / f_step_hz + 1e-9)) + 1;
+  f.reserve(static_cast<std::size_t>(n));
+  for (long i = 0; i < n; ++i) f.push_back(f_min_hz + static_cast<double>(i) * f_step_hz);
+  return f;
+}
+
+namespace {
+
+ReceptanceConfig read_receptance(const study::Table& t) {
+  ReceptanceConfig r;
+  r.f_min_hz = t.non_negative_or("f_min", r.f_min_hz);
+  r.f_max_hz = t.positive_or("f_max", r.f_max_hz);
+  r.f_step_hz = t.positive_or("f_step", r.f_step_hz);
+  if (!(r.f_max_hz > r.f_min_hz)) t.fail(t.has("f_max") ? "f_max" : "f_min", "f_max must be greater than f_min");
+  if ((r.f_max_hz - r.f_min_hz) / r.f_step_hz > 1e7) t.fail("f_step", "more than 10 million frequencies");
+  t.finish();
+  return r;
+}
+
+Study read(std::shared_ptr<study::Document> doc) {
+  Study s;
+  s.document = doc;
+  const study::Table root = doc->root();
+  const auto format = root.integer("format");
+  if (format != 1) root.fail("format", "unsupported study format " + std::to_string(format) + " (this railvib reads format 1)");
+  s.title = root.string_or("title", doc->file().stem().string());
+  if (root.has("plugin_path")) {
+    for (const auto& p : root.strings("plugin_path")) s.plugin_path.push_back(doc->resolve(p));
+  }
+  if (auto t = root.optional_table("track")) s.track = track::read_track_config(*t);
+  if (auto t = root.optional_table("receptance")) s.receptance = read_receptance(*t);
+  if (auto t = root.optional_table("foundation")) {
+    FoundationSpec f;
+    f.model = t->string("model");
+    f.where = t->where("model");
+    f.parameters = t->parameters({"model"});
+    s.foundation_model = s.plugin_loader().make_foundation(f.model, f.parameters);
+    s.foundation = std::move(f);
+  }
+  root.finish();
+  return s;
+}
+
+}  // namespace
+
+Study load_study(const std::filesystem::path& file, const std::vector<std::string>& overrides) {
+  return read(study::Document::load(file, overrides));
+}
+
+Study parse_study(const std::string& text, const std::string& name, const std::vector<std::string>& overrides) {
+  return read(study::Document::parse(text, name, overrides));
+}
+
+const track::TrackConfig& Study::require_track() const {
+  if (!track) throw InputError(document->root().where(), "track", "this command needs a [track] section");
+  return *track;
+}
+const ReceptanceConfig& Study::require_receptance() const {
+  if (!receptance) throw InputError(document->root().where(), "receptance", "this command needs a [receptance] section");
+  return *receptance;
+}
+std::shared_ptr<const Foundation> Study::require_foundation() const {
+  if (!foundation_model) throw InputError(document->root().where(), "foundation", "this command needs a [foundation] section");
+  return foundation_model;
+}
+
+}  // namespace railvib

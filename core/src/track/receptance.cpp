@@ -1,0 +1,168 @@
+#include <railvib/track/receptance.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <thread>
+
+#include <Eigen/KLUSupport>
+#include <Eigen/SparseCore>
+
+namespace railvib::track {
+
+namespace {
+
+using Complex = std::complex<double>;
+using ComplexSparse = Eigen::SparseMatrix<Complex>;
+
+// The dynamic stiffness K + iωC − ω²M (+ Z_f) on a pattern fixed once: the
+// value arrays of K, C, M are laid out on the union pattern so that each
+// frequency only rewrites values.
+struct DynamicStiffness {
+  ComplexSparse A;
+  std::vector<double> k, c, m;
+  std::vector<int> z_index;  // value index of (top dof s1, top dof s2), row-major s1*n+s2
+  int n_sleepers = 0;
+
+  explicit DynamicStiffness(const TrackModel& t) {
+    const int n = t.dofs();
+    const auto& f = t.foundation();
+    Eigen::SparseMatrix<double> pattern = t.K() + t.C() + t.M();
+    if (f.has_dynamic_stiffness()) {
+      RAILVIB_ASSERT(f.dofs_per_sleeper() > 0, "a dynamic-stiffness foundation needs a DOF per sleeper");
+      n_sleepers = t.sleepers();
+      Triplets dense;
+      for (int a = 0; a < n_sleepers; ++a)
+        for (int b = 0; b < n_sleepers; ++b) dense.emplace_back(t.foundation_dof(a, 0), t.foundation_dof(b, 0), 1.0);
+      Eigen::SparseMatrix<double> zp(n, n);
+      zp.setFromTriplets(dense.begin(), dense.end());
+      pattern = pattern + zp;
+    }
+    pattern.makeCompressed();
+    A = pattern.cast<Complex>();
+    A.makeCompressed();
+    const auto nnz = static_cast<std::size_t>(A.nonZeros());
+    k.assign(nnz, 0);
+    c.assign(nnz, 0);
+    m.assign(nnz, 0);
+    auto scatter = [&](const Eigen::SparseMatrix<double>& src, std::vector<double>& dst) {
+      for (int col = 0; col < n; ++col) {
+        for (Eigen::SparseMatrix<double>::InnerIterator it(src, col); it; ++it) {
+          dst[static_cast<std::size_t>(value_index(static_cast<int>(it.row()), col))] += it.value();
+        }
+      }
+    };
+    scatter(t.K(), k);
+    scatter(t.C(), c);
+    scatter(t.M(), m);
+    if (n_sleepers > 0) {
+      z_index.resize(static_cast<std::size_t>(n_sleepers) * n_sleepers);
+      for (int a = 0; a < n_sleepers; ++a)
+        for (int b = 0; b < n_sleepers; ++b)
+          z_index[static_cast<std::size_t>(a * n_sleepers + b)] = value_index(t.foundation_dof(a, 0), t.foundation_dof(b, 0));
+    }
+  }
+
+  int value_index(int row, int col) const {
+    const int* inner = A.innerIndexPtr();
+    const int begin = A.outerIndexPtr()[col];
+    const int end = A.outerIndexPtr()[col + 1];
+    const int* p = std::lower_bound(inner + begin, inner + end, row);
+    RAILVIB_ASSERT(p != inner + end && *p == row, "entry outside the dynamic-stiffness pattern");
+    return static_cast<int>(p - inner);
+  }
+
+  void set(double omega, const TrackModel& t, Eigen::MatrixXcd& z) {
+    Complex* v = A.valuePtr();
+    const std::size_t nnz = k.size();
+    const double w2 = omega * omega;
+    for (std::size_t i = 0; i < nnz; ++i) v[i] = Complex(k[i] - w2 * m[i], omega * c[i]);
+    if (n_sleepers > 0) {
+      z.setZero();
+      t.foundation().add_dynamic_stiffness(omega, t.site(), z);
+      for (int a = 0; a < n_sleepers; ++a)
+        for (int b = 0; b < n_sleepers; ++b) v[z_index[static_cast<std::size_t>(a * n_sleepers + b)]] += z(a, b);
+    }
+  }
+};
+
+void solve_range(const TrackModel& t, const std::vector<double>& f_hz, std::size_t begin, std::size_t end,
+                 int force_dof, const std::vector<int>& response, Eigen::MatrixXcd& out) {
+  DynamicStiffness ds(t);
+  Eigen::KLU<ComplexSparse> lu;
+  lu.analyzePattern(ds.A);
+  Eigen::VectorXcd rhs = Eigen::VectorXcd::Zero(t.dofs());
+  rhs[force_dof] = 1.0;
+  Eigen::VectorXcd u(t.dofs());
+  Eigen::MatrixXcd z(ds.n_sleepers, ds.n_sleepers);
+  for (std::size_t i = begin; i < end; ++i) {
+    ds.set(2.0 * std::numbers::pi * f_hz[i], t, z);
+    lu.factorize(ds.A);
+    if (lu.info() != Eigen::Success) {
+      throw NumericalError("receptance: the dynamic stiffness is singular at " + std::to_string(f_hz[i]) + " Hz");
+    }
+    u = lu.solve(rhs);
+    for (std::size_t r = 0; r < response.size(); ++r) out(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(r)) = u[response[r]];
+  }
+}
+
+}  // namespace
+
+Eigen::MatrixXcd receptance_matrix(const TrackModel& t, const std::vector<double>& f_hz, int force_dof,
+                                   const std::vector<int>& response, int threads) {
+  RAILVIB_ASSERT(force_dof >= 0 && force_dof < t.dofs(), "force DOF out of range");
+  Eigen::MatrixXcd out(static_cast<Eigen::Index>(f_hz.size()), static_cast<Eigen::Index>(response.size()));
+  if (f_hz.empty()) return out;
+  // Below ~64 frequencies per thread the per-thread analysis does not pay.
+  int n_threads = threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  n_threads = std::max(1, std::min<int>(n_threads, static_cast<int>(f_hz.size() / 64)));
+  if (n_threads == 1) {
+    solve_range(t, f_hz, 0, f_hz.size(), force_dof, response, out);
+    return out;
+  }
+  std::vector<std::thread> pool;
+  std::vector<std::exception_ptr> errors(static_cast<std::size_t>(n_threads));
+  const std::size_t chunk = (f_hz.size() + n_threads - 1) / n_threads;
+  for (int i = 0; i < n_threads; ++i) {
+    const std::size_t b = i * chunk, e = std::min(f_hz.size(), b + chunk);
+    pool.emplace_back([&, i, b, e] {
+      try {
+        solve_range(t, f_hz, b, e, force_dof, response, out);
+      } catch (...) {
+        errors[static_cast<std::size_t>(i)] = std::current_exception();
+      }
+    });
+  }
+  for (auto& th : pool) th.join();
+  for (auto& err : errors)
+    if (err) std::rethrow_exception(err);
+  return out;
+}
+
+Receptance track_receptance(const TrackModel& t, const std::vector<double>& f_hz, int threads) {
+  const int s = t.central_sleeper();
+  RAILVIB_ASSERT(s + 1 < t.sleepers(), "the track needs a sleeper after the central one");
+  const int force = t.rail_dof_above(s);
+  const Eigen::MatrixXcd h = receptance_matrix(t, f_hz, force, {force, t.rail_dof_above(s + 1)}, threads);
+  Receptance r;
+  r.frequency_hz = f_hz;
+  r.direct_m_per_n.resize(f_hz.size());
+  r.cross_m_per_n.resize(f_hz.size());
+  for (std::size_t i = 0; i < f_hz.size(); ++i) {
+    r.direct_m_per_n[i] = h(static_cast<Eigen::Index>(i), 0);
+    r.cross_m_per_n[i] = h(static_cast<Eigen::Index>(i), 1);
+  }
+  return r;
+}
+
+Eigen::VectorXd static_deflection(const TrackModel& t, int force_dof) {
+  Eigen::SparseMatrix<double> K = t.K();
+  K.makeCompressed();
+  Eigen::KLU<Eigen::SparseMatrix<double>> lu(K);
+  if (lu.info() != Eigen::Success) throw NumericalError("static deflection: the track stiffness matrix is singular");
+  Eigen::VectorXd f = Eigen::VectorXd::Zero(t.dofs());
+  f[force_dof] = 1.0;
+  return lu.solve(f);
+}
+
+}  // namespace railvib::track

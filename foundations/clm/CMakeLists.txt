@@ -1,0 +1,1 @@
+railvib_add_plugin(railvib_foundation_clm NAME clm SOURCES clm.cpp)

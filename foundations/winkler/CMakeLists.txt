@@ -1,0 +1,1 @@
+railvib_add_plugin(railvib_foundation_winkler NAME winkler SOURCES winkler.cpp)

@@ -1,0 +1,64 @@
+#pragma once
+// The plugin ABI: what a railvib plugin library exports.
+//
+// A plugin is a shared library (CMake MODULE, built with railvib_add_plugin)
+// that exports exactly one C symbol, `railvib_plugin_entry`, returning a
+// pointer to a static descriptor. The host reads `abi_version` first and
+// refuses a library built against another ABI; then it checks `kind` and
+// `name`, and calls `create` to make objects. Every object made by a plugin
+// keeps the library loaded while it lives.
+//
+// Write a plugin with the macro at the bottom:
+//
+//   RAILVIB_FOUNDATION_PLUGIN("my-soil", "1.0.0", MySoil)
+//
+// where MySoil has a constructor MySoil(const railvib::Parameters&).
+#include <railvib/core/parameters.hpp>
+
+namespace railvib::plugin {
+
+/// Bumped whenever a plugin interface (Foundation, Integrator, …) changes.
+inline constexpr int kAbiVersion = 1;
+
+enum class Kind : int { foundation = 1, integrator = 2 };
+
+inline const char* kind_name(int kind) {
+  switch (kind) {
+    case static_cast<int>(Kind::foundation): return "foundation";
+    case static_cast<int>(Kind::integrator): return "integrator";
+    default: return "unknown";
+  }
+}
+
+}  // namespace railvib::plugin
+
+extern "C" {
+/// The descriptor a plugin exports (layout frozen for a given abi_version).
+struct railvib_plugin_descriptor {
+  int abi_version;        ///< railvib::plugin::kAbiVersion the plugin was built with
+  int kind;               ///< railvib::plugin::Kind
+  const char* name;       ///< the name studies use, e.g. "clm"
+  const char* version;    ///< the plugin's own version, e.g. "1.0.0"
+  const char* summary;    ///< one line for `railvib plugins`
+  /// Makes an object of the plugin's kind from its study-file section. Returns
+  /// a pointer to railvib::Foundation or railvib::Integrator (by `kind`), owned
+  /// by the caller and released with `destroy`. May throw railvib::InputError.
+  void* (*create)(const railvib::Parameters* parameters);
+  void (*destroy)(void* object);
+};
+
+using railvib_plugin_entry_fn = const railvib_plugin_descriptor* (*)();
+}
+
+#define RAILVIB_PLUGIN_ENTRY_SYMBOL "railvib_plugin_entry"
+
+#define RAILVIB_DEFINE_PLUGIN_(KIND, BASE, NAME, VERSION, SUMMARY, TYPE)                                  \
+  extern "C" __attribute__((visibility("default"))) const railvib_plugin_descriptor* railvib_plugin_entry() { \
+    static const railvib_plugin_descriptor descriptor{                                                      \
+        ::railvib::plugin::kAbiVersion, static_cast<int>(KIND), NAME, VERSION, SUMMARY,                     \
+        [](const ::railvib::Parameters* p) -> void* {                                                       \
+          return static_cast<BASE*>(new TYPE(*p));                                                          \
+        },                                                                                                  \
+        [](void* object) { delete static_cast<BASE*>(object); }};                                           \
+    return &descriptor;                                                                                     \
+  }

@@ -1,0 +1,19 @@
+#!/usr/bin/env bash
+# Installs railvib's build and test dependencies from Debian 12 packages.
+set -euo pipefail
+packages=(
+  build-essential cmake pkg-config
+  libeigen3-dev libfftw3-dev libsuitesparse-dev
+  libboost-dev libboost-program-options-dev
+  libtomlplusplus-dev catch2 gnuplot-nox
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  sudo_cmd=""
+  [ "$(id -u)" -ne 0 ] && sudo_cmd="sudo"
+  $sudo_cmd apt-get update
+  DEBIAN_FRONTEND=noninteractive $sudo_cmd apt-get install -y --no-install-recommends "${missing[@]}"
+fi

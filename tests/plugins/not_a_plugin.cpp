@@ -1,0 +1,2 @@
+// A shared library with the right file name but no railvib entry point.
+extern "C" __attribute__((visibility("default"))) int some_other_function() { return 42; }
