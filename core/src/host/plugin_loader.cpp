@@ -123,8 +123,8 @@ std::shared_ptr<void> PluginLoader::make(plugin::Kind kind, const std::string& n
     Library lib = open_library(file);
     const auto* d = lib.descriptor;
     if (d->kind != static_cast<int>(kind)) {
-      throw PluginError("plugin '" + name + "' (" + file.string() + ") is a " + plugin::kind_name(d->kind) +
-                        " plugin, not a " + kind_str + " plugin");
+      throw PluginError("plugin '" + name + "' (" + file.string() + ") is of kind '" + plugin::kind_name(d->kind) +
+                        "', not '" + kind_str + "'");
     }
     if (name != d->name) {
       throw PluginError("'" + file.string() + "' calls itself '" + d->name + "', expected '" + name + "'");
@@ -132,8 +132,10 @@ std::shared_ptr<void> PluginLoader::make(plugin::Kind kind, const std::string& n
     void* object = nullptr;
     try {
       object = d->create(&parameters);
-    } catch (const InputError&) {
-      throw;
+    } catch (const InputError& e) {
+      // Rethrow a copy made by host code: the plugin's own exception object
+      // must not outlive the library, which unwinding is about to unload.
+      throw InputError(e.where(), e.key(), e.reason());
     } catch (const std::exception& e) {
       throw PluginError(std::string(kind_str) + " plugin '" + name + "' (" + file.string() + ") failed: " + e.what());
     } catch (...) {
@@ -143,10 +145,11 @@ std::shared_ptr<void> PluginLoader::make(plugin::Kind kind, const std::string& n
     if (object == nullptr) {
       throw PluginError(std::string(kind_str) + " plugin '" + name + "' (" + file.string() + ") made no object");
     }
-    parameters.require_all_used();
     auto destroy = d->destroy;
     auto handle = lib.handle;
-    return std::shared_ptr<void>(object, [destroy, handle](void* o) { destroy(o); });
+    std::shared_ptr<void> owned(object, [destroy, handle](void* o) { destroy(o); });
+    parameters.require_all_used();
+    return owned;
   }
   std::ostringstream msg;
   msg << "no " << kind_str << " plugin named '" << name << "'.\n  searched:";

@@ -28,6 +28,15 @@ SourceLocation location_of(const Document::Impl& impl, const std::string& file, 
   return {file, static_cast<int>(src.begin.line), static_cast<int>(src.begin.column)};
 }
 
+// Messages point at the key (where a user looks), not at its value.
+SourceLocation key_location(const Document::Impl& impl, const std::string& file, const toml::key& key,
+                            const toml::node* value) {
+  if (auto it = impl.overridden.find(value); it != impl.overridden.end()) return {it->second, 0, 0};
+  const auto& src = key.source();
+  if (src.begin.line == 0) return location_of(impl, file, value);
+  return {file, static_cast<int>(src.begin.line), static_cast<int>(src.begin.column)};
+}
+
 std::string type_name(const toml::node& n) {
   switch (n.type()) {
     case toml::node_type::table: return "a table";
@@ -126,9 +135,10 @@ Table Document::root() const { return Table(shared_from_this(), &impl_->root, ""
 bool Table::has(const std::string& key) const { return as_table(node_)->contains(key); }
 
 SourceLocation Table::where(const std::string& key) const {
-  const toml::node* n = as_table(node_)->get(key);
-  if (n == nullptr) return where();
-  return location_of(*doc_->impl_, doc_->file_.string(), n);
+  const auto* t = as_table(node_);
+  const auto it = t->find(key);
+  if (it == t->end()) return where();
+  return key_location(*doc_->impl_, doc_->file_.string(), it->first, &it->second);
 }
 
 SourceLocation Table::where() const { return location_of(*doc_->impl_, doc_->file_.string(), as_table(node_)); }
@@ -261,7 +271,7 @@ Parameters Table::parameters(const std::vector<std::string>& skip) const {
     for (const auto& s : skip) skipped = skipped || s == key;
     if (skipped) continue;
     get(key);
-    const SourceLocation w = location_of(*doc_->impl_, doc_->file_.string(), &node);
+    const SourceLocation w = key_location(*doc_->impl_, doc_->file_.string(), k, &node);
     if (auto b = node.as_boolean()) p.set(key, b->get(), w);
     else if (auto i = node.as_integer()) p.set(key, i->get(), w);
     else if (auto f = node.as_floating_point()) p.set(key, f->get(), w);
@@ -284,7 +294,7 @@ void Table::finish() const {
     if (used.count(key) == 0) {
       std::string known;
       for (const auto& u : used) known += (known.empty() ? "" : ", ") + u;
-      throw InputError(location_of(*doc_->impl_, doc_->file_.string(), &node), qualified(key),
+      throw InputError(key_location(*doc_->impl_, doc_->file_.string(), k, &node), qualified(key),
                        "unknown key" + (known.empty() ? std::string() : " (known here: " + known + ")"));
     }
   }

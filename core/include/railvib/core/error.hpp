@@ -10,6 +10,10 @@
 #include <string>
 #include <utility>
 
+// Exported so that a plugin's throw and the host's catch agree on the type
+// (plugins are built with hidden visibility).
+#define RAILVIB_EXCEPTION_API __attribute__((visibility("default")))
+
 namespace railvib {
 
 /// Where a value came from: a file with line and column (1-based), or a
@@ -28,7 +32,7 @@ struct SourceLocation {
 
 /// A user error in an input: names the place, the key and the reason.
 /// what() reads "study.toml:12:5: track.spacing: must be > 0 (got -0.6)".
-class InputError : public std::runtime_error {
+class RAILVIB_EXCEPTION_API InputError : public std::runtime_error {
  public:
   InputError(SourceLocation where, std::string key, std::string reason)
       : std::runtime_error(compose(where, key, reason)),
@@ -52,14 +56,14 @@ class InputError : public std::runtime_error {
 };
 
 /// A plugin could not be found, loaded, or made the object asked for.
-class PluginError : public std::runtime_error {
+class RAILVIB_EXCEPTION_API PluginError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
 
 /// A computation failed for a reason the user can act on (singular matrix,
 /// a non-finite value appearing in a run, an unstable step).
-class NumericalError : public std::runtime_error {
+class RAILVIB_EXCEPTION_API NumericalError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };

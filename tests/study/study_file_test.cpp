@@ -1,0 +1,99 @@
+// Study files: what is accepted, and every error a user can make, each
+// reported at its own file:line:column with the key and the reason.
+#include <catch2/catch.hpp>
+
+#include <fstream>
+#include <sstream>
+
+#include <railvib/study/study.hpp>
+
+using namespace railvib;
+using Catch::Matchers::Contains;
+
+namespace {
+
+std::string example(const std::string& name) {
+  std::ifstream in(std::string(RAILVIB_SOURCE_DIR) + "/examples/mevergnies-receptance/" + name);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+std::string replace(std::string text, const std::string& from, const std::string& to) {
+  const auto pos = text.find(from);
+  REQUIRE(pos != std::string::npos);
+  return text.replace(pos, from.size(), to);
+}
+
+// The line number (1-based) of the first line containing `needle`.
+int line_of(const std::string& text, const std::string& needle) {
+  std::istringstream in(text);
+  std::string line;
+  for (int n = 1; std::getline(in, line); ++n)
+    if (line.find(needle) != std::string::npos) return n;
+  return -1;
+}
+
+std::string error_of(const std::string& text, const std::vector<std::string>& overrides = {}) {
+  try {
+    (void)parse_study(text, "s.toml", overrides);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+}  // namespace
+
+TEST_CASE("The Mévergnies examples load with the values of the paper's Table 3", "[study]") {
+  const Study s = parse_study(example("clm.toml"), "clm.toml");
+  REQUIRE(s.track);
+  CHECK(s.track->sleepers == 160);
+  CHECK(s.track->spacing_m == 0.6);
+  CHECK(s.track->rail.I_m4 == 3055e-8);
+  CHECK(s.track->railpad.k_n_m == 120e6);
+  CHECK(s.track->ballast.c_ns_m == 72e3);
+  CHECK(s.foundation->model == "clm");
+  CHECK(s.foundation_model->dofs_per_sleeper() == 1);
+  CHECK(s.receptance->frequencies_hz().size() == 400);
+  CHECK(parse_study(example("winkler.toml"), "winkler.toml").foundation->model == "winkler");
+}
+
+TEST_CASE("An unknown key is an error at its line", "[study]") {
+  const std::string text = replace(example("clm.toml"), "elements_per_bay = 2", "elements_per_bay = 2\nsleeperz = 3");
+  CHECK_THAT(error_of(text), Contains("s.toml:" + std::to_string(line_of(text, "sleeperz")) + ":1: track.sleeperz: unknown key"));
+}
+
+TEST_CASE("An unknown section is an error", "[study]") {
+  const std::string text = example("clm.toml") + "\n[trak]\nsleepers = 3\n";
+  CHECK_THAT(error_of(text), Contains("s.toml:" + std::to_string(line_of(text, "[trak]")) + ":2: trak: unknown key"));
+}
+
+TEST_CASE("Wrong types, unphysical and out-of-range values are errors", "[study]") {
+  const std::string base = example("clm.toml");
+  CHECK_THAT(error_of(replace(base, "spacing = 0.6 ", "spacing = \"0.6\" ")), Contains("track.spacing: must be a number, got a string"));
+  CHECK_THAT(error_of(replace(base, "spacing = 0.6 ", "spacing = 0 ")), Contains("track.spacing: must be > 0 (got 0)"));
+  CHECK_THAT(error_of(replace(base, "mass = 150", "mass = -150")), Contains("track.sleeper.mass: must be > 0 (got -150)"));
+  CHECK_THAT(error_of(replace(base, "mass = 460", "mass = -460")), Contains("foundation.mass: must be > 0"));
+  CHECK_THAT(error_of(replace(base, "f_max = 200.0", "f_max = 0.2")), Contains("f_max must be greater than f_min"));
+  CHECK_THAT(error_of(replace(base, "sleepers = 160", "sleepers = 160.5")), Contains("track.sleepers: must be an integer, got a float"));
+  CHECK_THAT(error_of(replace(base, "format = 1", "format = 2")), Contains("unsupported study format 2"));
+  CHECK_THAT(error_of(replace(base, "E = 210e9                  # Pa\n", "")), Contains("track.rail.E: missing"));
+  CHECK_THAT(error_of(replace(base, "c_coupling = -73e3", "c_coupling = -150e3")), Contains("would be active"));
+}
+
+TEST_CASE("A TOML syntax error names the line", "[study]") {
+  const std::string text = replace(example("clm.toml"), "spacing = 0.6", "spacing = = 0.6");
+  CHECK_THAT(error_of(text), Contains("s.toml:" + std::to_string(line_of(text, "spacing = =")) + ":"));
+  CHECK_THAT(error_of(text), Contains("TOML syntax error"));
+}
+
+TEST_CASE("--set overrides any key and is named in errors", "[study]") {
+  const std::string base = example("clm.toml");
+  CHECK_THAT(error_of(base, {"foundation.model=winkler"}), Contains("foundation.c_coupling: unknown key"));
+  CHECK(parse_study(base, "s.toml", {"track.sleepers=80"}).track->sleepers == 80);
+  CHECK(parse_study(base, "s.toml", {"receptance.f_step=2.0"}).receptance->frequencies_hz().size() == 100);
+  CHECK_THAT(error_of(base, {"track.spacing=-1"}), Contains("--set track.spacing: track.spacing: must be > 0"));
+  CHECK_THAT(error_of(base, {"track.foo=1"}), Contains("--set track.foo: track.foo: unknown key"));
+  CHECK_THAT(error_of(base, {"nokey"}), Contains("expected key=value"));
+}

@@ -1,0 +1,128 @@
+// Track receptance: the FE track against closed forms and physical laws.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <complex>
+#include <numbers>
+
+#include <railvib/track/receptance.hpp>
+
+#include "support/track_fixtures.hpp"
+
+using namespace railvib;
+using Complex = std::complex<double>;
+constexpr double pi = std::numbers::pi;
+
+TEST_CASE("Densely supported track with rigid railpads is the infinite beam on a continuous Kelvin foundation",
+          "[track][receptance]") {
+  // Supports every 5 cm with stiff pads: the discrete track tends to a beam on a
+  // continuous foundation of per-length stiffness k' = k_b/d, damping c' = c_b/d
+  // and mass m' = m_s/d (+ the rail's ρA), whose point receptance is
+  //   w/F = 1 / (2√2 · EI^{1/4} · s^{3/4}),  s = k' + iωc' − m'ω².
+  track::TrackConfig c = testing::mevergnies_track();
+  c.spacing_m = 0.05;
+  c.sleepers = 1200;  // 60 m: the clamped ends are > 20 decay lengths away
+  c.elements_per_bay = 1;
+  c.transition_sleepers = 0;
+  c.railpad = {1e13, 0};  // "rigid": pad deflection < 1e-5 of the track's
+  const double k_per_m = 78e6, c_per_m = 120e3, m_sleeper_per_m = 250;
+  c.ballast = {k_per_m * c.spacing_m, c_per_m * c.spacing_m};
+  c.sleeper_mass_kg = m_sleeper_per_m * c.spacing_m;
+  const track::TrackModel model(c, testing::make_foundation("winkler", testing::params({})));
+
+  const double EI = 2 * c.rail.E_pa * c.rail.I_m4;
+  const double m_per_m = m_sleeper_per_m + 2 * c.rail.rho_kg_m3 * c.rail.A_m2;
+  std::vector<double> f;
+  for (double x = 5; x <= 100.0 + 1e-9; x += 5) f.push_back(x);
+  const auto r = track::track_receptance(model, f, 1);
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    const double w = 2 * pi * f[i];
+    const Complex s(k_per_m - m_per_m * w * w, w * c_per_m);
+    const Complex exact = 1.0 / (2 * std::sqrt(2.0) * std::pow(EI, 0.25) * std::pow(s, 0.75));
+    INFO("f = " << f[i] << " Hz, FE " << r.direct_m_per_n[i] << ", continuous " << exact);
+    // 1 %: the bound; the discreteness (βd ≈ 0.06) and the finite pad
+    // stiffness together account for < 0.3 % here.
+    CHECK(std::abs(r.direct_m_per_n[i] - exact) / std::abs(exact) < 0.01);
+  }
+}
+
+TEST_CASE("Midspan receptance peaks at the Euler-beam pinned-pinned frequency", "[track][receptance]") {
+  // The pinned–pinned mode has its nodes on the supports, so it does not see
+  // them: f_pp = (π/d)²·√(EI/ρA) / (2π), the same for one rail or the
+  // condensed pair. For d = 0.6 m: about 1.56 kHz.
+  // 160 sleepers: the railpad damping makes the near-cut-off waves decay
+  // before they reflect at the clamped ends; on a 40-sleeper track the peak
+  // lands on a finite-track mode 0.6 % higher.
+  track::TrackConfig c = testing::mevergnies_track();
+  c.elements_per_bay = 4;  // Hermite cubics, 4 per half wave: FE error < 1e-4
+  const track::TrackModel model(c, testing::make_foundation("clm", testing::mevergnies_clm()));
+  const double EI = c.rail.E_pa * c.rail.I_m4, rhoA = c.rail.rho_kg_m3 * c.rail.A_m2;
+  const double f_pp = std::pow(pi / c.spacing_m, 2) * std::sqrt(EI / rhoA) / (2 * pi);
+  REQUIRE(f_pp == Approx(1560).epsilon(0.005));
+
+  const int s = model.central_sleeper();
+  const int mid_node = model.rail_node_above(s) + c.elements_per_bay / 2;
+  const int mid = model.rail_w_dof(mid_node);
+  std::vector<double> f;
+  for (double x = 0.85 * f_pp; x <= 1.15 * f_pp; x += 0.5) f.push_back(x);
+  const auto h = track::receptance_matrix(model, f, mid, {mid}, 1);
+  Eigen::Index peak = 0;
+  h.col(0).cwiseAbs().maxCoeff(&peak);
+  // 0.2 %: what remains of the finite-track effect is 0.05 %, the grid
+  // step 0.03 %.
+  CHECK(f[static_cast<std::size_t>(peak)] == Approx(f_pp).epsilon(0.002));
+}
+
+TEST_CASE("Static deflection under a unit load equals the receptance at 0 Hz", "[track][receptance]") {
+  const track::TrackModel model(testing::mevergnies_track(), testing::make_foundation("clm", testing::mevergnies_clm()));
+  const int s = model.central_sleeper();
+  const int force = model.rail_dof_above(s);
+  const Eigen::VectorXd u = track::static_deflection(model, force);
+  const auto r = track::track_receptance(model, {0.0}, 1);
+  CHECK(r.direct_m_per_n[0].imag() == 0.0);
+  // Same matrix, two different solvers (real and complex LU): round-off only.
+  CHECK(r.direct_m_per_n[0].real() == Approx(u[force]).epsilon(1e-10));
+  CHECK(r.cross_m_per_n[0].real() == Approx(u[model.rail_dof_above(s + 1)]).epsilon(1e-10));
+  // Sanity of the magnitude against the paper's Fig. 9 (about −158 dB re 1 m/N).
+  CHECK(20 * std::log10(u[force]) == Approx(-158).margin(3));
+}
+
+TEST_CASE("Cross receptance is reciprocal", "[track][receptance]") {
+  // Maxwell–Betti: M, C, K are symmetric, so H_ij = H_ji at every frequency.
+  const track::TrackModel model(testing::mevergnies_track(), testing::make_foundation("clm", testing::mevergnies_clm()));
+  const int s = model.central_sleeper();
+  const int a = model.rail_dof_above(s), b = model.rail_dof_above(s + 3);
+  const std::vector<double> f = {2.0, 17.5, 63.0, 140.0, 390.0};
+  const auto hab = track::receptance_matrix(model, f, a, {b}, 1);
+  const auto hba = track::receptance_matrix(model, f, b, {a}, 1);
+  for (Eigen::Index i = 0; i < hab.rows(); ++i) {
+    CHECK(std::abs(hab(i, 0) - hba(i, 0)) <= 1e-9 * std::abs(hab(i, 0)));
+  }
+}
+
+TEST_CASE("A passive track dissipates: the direct receptance lags the force", "[track][receptance]") {
+  // With e^{+iωt}, the power a harmonic force F puts in is ½ω|F|²·(−Im H):
+  // a passive system has Im H ≤ 0 at every frequency — the negative CLM
+  // coupling damping included, since the plugin only accepts passive sets.
+  for (const char* model_name : {"winkler", "clm"}) {
+    const auto p = std::string(model_name) == "clm" ? testing::mevergnies_clm()
+                                                    : testing::params({{"mass", 460}, {"k", 40e6}, {"c", 426e3}});
+    const track::TrackModel model(testing::mevergnies_track(), testing::make_foundation(model_name, p));
+    std::vector<double> f;
+    for (double x = 0.5; x <= 400; x += 0.5) f.push_back(x);
+    const auto r = track::track_receptance(model, f);
+    for (std::size_t i = 0; i < f.size(); ++i) {
+      INFO(model_name << " at " << f[i] << " Hz");
+      REQUIRE(r.direct_m_per_n[i].imag() < 0);
+    }
+  }
+}
+
+TEST_CASE("Threads do not change the receptance", "[track][receptance]") {
+  const track::TrackModel model(testing::mevergnies_track(), testing::make_foundation("clm", testing::mevergnies_clm()));
+  std::vector<double> f;
+  for (double x = 1; x <= 200; x += 1) f.push_back(x);
+  const auto one = track::track_receptance(model, f, 1);
+  const auto two = track::track_receptance(model, f, 2);
+  for (std::size_t i = 0; i < f.size(); ++i) REQUIRE(one.direct_m_per_n[i] == two.direct_m_per_n[i]);
+}
