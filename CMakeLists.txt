@@ -35,7 +35,10 @@ pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
 find_package(Threads REQUIRED)
 
 add_library(railvib_warnings INTERFACE)
-target_compile_options(railvib_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+# -Wno-restrict: GCC 12 reports false positives inside libstdc++'s
+# std::string concatenation at -O2 (GCC bug 105329).
+target_compile_options(railvib_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
+  $<$<AND:$<CXX_COMPILER_ID:GNU>,$<VERSION_LESS:$<CXX_COMPILER_VERSION>,13>>:-Wno-restrict>)
 
 include(RailvibPlugin)
 

@@ -28,7 +28,11 @@ foreach(dir IN LISTS RAILVIB_TEST_DIRS)
     RAILVIB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     RAILVIB_BINARY_DIR="${PROJECT_BINARY_DIR}"
     RAILVIB_TEST_PLUGIN_DIR="${CMAKE_CURRENT_BINARY_DIR}/plugins"
-    RAILVIB_CLI="$<TARGET_FILE:railvib>")
+    RAILVIB_CLI="$<TARGET_FILE:railvib>"
+    RAILVIB_CMAKE_COMMAND="${CMAKE_COMMAND}"
+    RAILVIB_CXX_COMPILER="${CMAKE_CXX_COMPILER}"
+    RAILVIB_CXX_FLAGS="${CMAKE_CXX_FLAGS}"
+    RAILVIB_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
   add_dependencies(${target} railvib railvib_builtin_plugins railvib_test_plugins)
   catch_discover_tests(${target} TEST_PREFIX "${concept}: " PROPERTIES TIMEOUT 300)
 endforeach()

@@ -1,0 +1,72 @@
+// An installed railvib is usable from outside: find_package(railvib) gives
+// railvib::core to a research code (examples/link-library), and the plugin
+// SDK builds an out-of-tree plugin (plugins/template-foundation) that the
+// installed program loads from RAILVIB_PLUGIN_PATH.
+#include <catch2/catch.hpp>
+
+#include <cstdlib>
+
+#include "support/cli_runner.hpp"
+
+using namespace railvib::testing;
+using Catch::Matchers::Contains;
+namespace fs = std::filesystem;
+
+namespace {
+int sh(const std::string& cmd, const fs::path& log) {
+  const std::string full = "(" + cmd + ") >>'" + log.string() + "' 2>&1";
+  const int status = std::system(full.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
+}  // namespace
+
+TEST_CASE("An installed railvib builds and runs an outside project and an out-of-tree plugin", "[install]") {
+  ScratchDir tmp("install");
+  const fs::path prefix = tmp.path / "prefix", log = tmp.path / "log.txt";
+  const std::string cmake = std::string("'") + RAILVIB_CMAKE_COMMAND + "'";
+  const std::string configure_flags = " -DCMAKE_PREFIX_PATH=" + q(prefix) + " -DCMAKE_BUILD_TYPE=" + RAILVIB_BUILD_TYPE +
+                                      " -DCMAKE_CXX_COMPILER='" + RAILVIB_CXX_COMPILER + "'" +
+                                      " -DCMAKE_CXX_FLAGS='" + RAILVIB_CXX_FLAGS + "'";
+  INFO("log: " << log.string());
+
+  REQUIRE(sh(cmake + " --install " + q(RAILVIB_BINARY_DIR) + " --prefix " + q(prefix), log) == 0);
+  CHECK(fs::exists(prefix / "lib" / "cmake" / "railvib" / "railvibConfig.cmake"));
+  CHECK(fs::exists(prefix / "include" / "railvib" / "plugin" / "foundation.hpp"));
+
+  const fs::path link_build = tmp.path / "link";
+  const int link_rc = sh(cmake + " -S " + q(fs::path(RAILVIB_SOURCE_DIR) / "examples" / "link-library") + " -B " +
+                             q(link_build) + configure_flags + " && " + cmake + " --build " + q(link_build),
+                         log);
+  INFO(slurp(log));
+  REQUIRE(link_rc == 0);
+  const fs::path out = tmp.path / "link.csv";
+  REQUIRE(sh(q(link_build / "track_receptance") + " >" + q(out), tmp.path / "run.txt") == 0);
+  CHECK_THAT(slurp(out), Contains("frequency_hz,direct_db_re_1m_per_n") && Contains("\n1,-158."));
+
+  const fs::path plugin_build = tmp.path / "plugin";
+  REQUIRE(sh(cmake + " -S " + q(fs::path(RAILVIB_SOURCE_DIR) / "plugins" / "template-foundation") + " -B " +
+                 q(plugin_build) + configure_flags + " && " + cmake + " --build " + q(plugin_build),
+             log) == 0);
+  const std::string installed = q(prefix / "bin" / "railvib");
+  const std::string env = "RAILVIB_PLUGIN_PATH=" + q(plugin_build) + " ";
+  REQUIRE(sh(env + installed + " plugins >" + q(tmp.path / "plugins.txt"), log) == 0);
+  const std::string listing = slurp(tmp.path / "plugins.txt");
+  CHECK_THAT(listing, Contains("foundation two-layer 0.1.0 " + (plugin_build / "railvib_plugin_two-layer.so").string()));
+  CHECK_THAT(listing, Contains("foundation clm 1.0.0 " + (prefix / "lib" / "railvib" / "plugins").string()));
+
+  // The template foundation in a receptance run of the installed program.
+  std::string text = slurp(example_study("mevergnies-receptance/winkler.toml"));
+  const auto begin = text.find("[foundation]"), end = text.find("[receptance]");
+  REQUIRE((begin != std::string::npos && end != std::string::npos));
+  text.replace(begin, end - begin,
+               "[foundation]\nmodel = \"two-layer\"\nmass_top = 300\nk_top = 200e6\nmass_bottom = 400\n"
+               "k_bottom = 50e6\nc_bottom = 400e3\n\n");
+  const fs::path study = tmp.path / "two-layer.toml";
+  { std::ofstream(study) << text; }
+  const int rc = sh(env + installed + " receptance " + q(study) + " -o " + q(tmp.path / "rec") +
+                        " --set receptance.f_max=10 --no-plot", log);
+  INFO(slurp(log));
+  REQUIRE(rc == 0);
+  CHECK(fs::exists(tmp.path / "rec" / "receptance.csv"));
+}
