@@ -8,6 +8,8 @@
 #include <Eigen/KLUSupport>
 #include <Eigen/SparseCore>
 
+#include "klu_complex.hpp"
+
 namespace railvib::track {
 
 namespace {
@@ -89,19 +91,17 @@ struct DynamicStiffness {
 void solve_range(const TrackModel& t, const std::vector<double>& f_hz, std::size_t begin, std::size_t end,
                  int force_dof, const std::vector<int>& response, Eigen::MatrixXcd& out) {
   DynamicStiffness ds(t);
-  Eigen::KLU<ComplexSparse> lu;
-  lu.analyzePattern(ds.A);
-  Eigen::VectorXcd rhs = Eigen::VectorXcd::Zero(t.dofs());
-  rhs[force_dof] = 1.0;
+  detail::KluComplex lu(ds.A);
   Eigen::VectorXcd u(t.dofs());
   Eigen::MatrixXcd z(ds.n_sleepers, ds.n_sleepers);
   for (std::size_t i = begin; i < end; ++i) {
     ds.set(2.0 * std::numbers::pi * f_hz[i], t, z);
-    lu.factorize(ds.A);
-    if (lu.info() != Eigen::Success) {
+    if (!lu.factorize(ds.A)) {
       throw NumericalError("receptance: the dynamic stiffness is singular at " + std::to_string(f_hz[i]) + " Hz");
     }
-    u = lu.solve(rhs);
+    u.setZero();
+    u[force_dof] = 1.0;
+    lu.solve(u);
     for (std::size_t r = 0; r < response.size(); ++r) out(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(r)) = u[response[r]];
   }
 }
