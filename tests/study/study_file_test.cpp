@@ -88,7 +88,7 @@ TEST_CASE("A TOML syntax error names the line", "[study]") {
   CHECK_THAT(error_of(text), Contains("TOML syntax error"));
 }
 
-TEST_CASE("--set overrides any key and is named in errors", "[study]") {
+TEST_CASE("Command-line overrides (--set) change any key and are named in errors", "[study]") {
   const std::string base = example("clm.toml");
   CHECK_THAT(error_of(base, {"foundation.model=winkler"}), Contains("foundation.c_coupling: unknown key"));
   CHECK(parse_study(base, "s.toml", {"track.sleepers=80"}).track->sleepers == 80);
