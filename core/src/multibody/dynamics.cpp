@@ -1,0 +1,244 @@
+#include <railvib/multibody/dynamics.hpp>
+
+#include <algorithm>
+
+namespace railvib::multibody {
+
+namespace {
+
+/// Axial vector of the skew-symmetric part of A·Bᵀ. With B = R and A = Ṙ this
+/// is ω (eq. 12); with A = ∂R/∂q_k it is θ^{i,k}; with A = R̈ (q̈ = 0) it is
+/// the bias of ω̇, because ṘṘᵀ, the other term of d(ṘRᵀ)/dt, is symmetric.
+template <class S>
+Vec3<S> axial_of_product(const Mat3<S>& A, const Mat3<S>& B) {
+  auto row_dot = [&](int i, int j) { return A(i, 0) * B(j, 0) + A(i, 1) * B(j, 1) + A(i, 2) * B(j, 2); };
+  return {0.5 * (row_dot(2, 1) - row_dot(1, 2)), 0.5 * (row_dot(0, 2) - row_dot(2, 0)),
+          0.5 * (row_dot(1, 0) - row_dot(0, 1))};
+}
+
+template <class S, int N>
+void body_kinematics(const Body& b, State<S>& st, BodyState<S>& out) {
+  using J = Jet<S, N>;
+  const int n = static_cast<int>(b.coordinates.size());
+  std::array<J, N> qj{};
+  for (int k = 0; k < n; ++k) {
+    const auto j = static_cast<std::size_t>(b.coordinates[static_cast<std::size_t>(k)]);
+    J& x = qj[static_cast<std::size_t>(k)];
+    x.v = st.q[j];
+    x.g[static_cast<std::size_t>(k)] = S(1.0);
+    x.du = st.qd[j];
+  }
+  J tj;
+  tj.v = S(st.t);
+  tj.du = S(1.0);
+  const Transform<J> T = b.pose->evaluate(LocalCoordinates<J>(qj.data(), n), tj);
+
+  Mat3<S> R, Rd, Rdd;
+  for (std::size_t i = 0; i < 9; ++i) {
+    R.m[i] = T.R.m[i].v;
+    Rd.m[i] = T.R.m[i].du;
+    Rdd.m[i] = T.R.m[i].duu;
+  }
+  for (int r = 0; r < 3; ++r) {
+    out.e[r] = T.e[r].v;
+    out.v[r] = T.e[r].du;
+    out.a_bias[r] = T.e[r].duu;
+  }
+  out.R = R;
+  out.omega = axial_of_product(Rd, R);
+  out.alpha_bias = axial_of_product(Rdd, R);
+  const auto off = static_cast<std::size_t>(b.partial_offset);
+  for (int k = 0; k < n; ++k) {
+    const auto kk = static_cast<std::size_t>(k);
+    Mat3<S> Rk;
+    for (std::size_t i = 0; i < 9; ++i) Rk.m[i] = T.R.m[i].g[kk];
+    st.d[off + kk] = {T.e[0].g[kk], T.e[1].g[kk], T.e[2].g[kk]};
+    st.theta[off + kk] = axial_of_product(Rk, R);
+  }
+}
+
+template <class S>
+void kinematics(const Model& model, State<S>& st) {
+  for (int i = 0; i < model.body_count(); ++i) {
+    const Body& b = model.body(i);
+    BodyState<S>& out = st.bodies[static_cast<std::size_t>(i)];
+    switch (b.jet_size) {
+#define RAILVIB_MB_CASE(N) \
+  case N: body_kinematics<S, N>(b, st, out); break;
+      RAILVIB_MB_CASE(1)
+      RAILVIB_MB_CASE(2)
+      RAILVIB_MB_CASE(3)
+      RAILVIB_MB_CASE(4)
+      RAILVIB_MB_CASE(6)
+      RAILVIB_MB_CASE(8)
+      RAILVIB_MB_CASE(12)
+      RAILVIB_MB_CASE(16)
+#undef RAILVIB_MB_CASE
+      default: RAILVIB_ASSERT(false, "unsupported Jet size");
+    }
+  }
+}
+
+/// Stretch s and its rate of a spring-damper in the current state.
+template <class S>
+void spring_state(const SpringDamper& sp, const ForceContext<S>& ctx, S& s, S& sd, Vec3<S>& u) {
+  const Vec3<S> pa = ctx.point(sp.body_a, sp.point_a);
+  const Vec3<S> pb = ctx.point(sp.body_b, sp.point_b);
+  const Vec3<S> dv = ctx.point_velocity(sp.body_b, sp.point_b) - ctx.point_velocity(sp.body_a, sp.point_a);
+  if (sp.kind == SpringDamper::Kind::directional) {
+    u = convert_vec<S>(sp.direction);
+    s = dot(u, pb - pa) - sp.rest_length_m;
+  } else {
+    using std::sqrt;
+    const Vec3<S> dp = pb - pa;
+    const S L = sqrt(dot(dp, dp));
+    u = dp * (1.0 / L);
+    s = L - sp.rest_length_m;
+  }
+  sd = dot(u, dv);
+}
+
+template <class S>
+void apply_forces(const Model& model, State<S>& st, const std::vector<Eigen::Vector3d>& point_values) {
+  std::fill(st.force.begin(), st.force.end(), Vec3<S>{});
+  std::fill(st.torque.begin(), st.torque.end(), Vec3<S>{});
+  ForceContext<S> ctx(st);
+  const Vec3<double>& gv = model.gravity_m_s2();
+  if (gv.x != 0 || gv.y != 0 || gv.z != 0) {
+    for (int i = 0; i < model.body_count(); ++i) {
+      st.force[static_cast<std::size_t>(i)] += convert_vec<S>(gv * model.body(i).mass_kg);
+    }
+  }
+  for (const SpringDamper& sp : model.springs()) {
+    S s, sd;
+    Vec3<S> u;
+    spring_state(sp, ctx, s, sd, u);
+    const S f = sp.stiffness_n_m * s + sp.damping_ns_m * sd;  // tension > 0
+    const Vec3<S> fb = u * (-f);
+    ctx.add_force(sp.body_b, sp.point_b, fb);
+    ctx.add_force(sp.body_a, sp.point_a, -fb);
+  }
+  const auto& slots = model.point_forces();
+  for (std::size_t k = 0; k < slots.size(); ++k) {
+    const Eigen::Vector3d& f = point_values[k];
+    if (f.x() == 0 && f.y() == 0 && f.z() == 0) continue;
+    ctx.add_force(slots[k].body, slots[k].point, convert_vec<S>(from_eigen(f)));
+  }
+  for (const auto& f : model.forces()) f->apply(ctx);
+}
+
+/// h, g (and M when `mass` is given) from the kinematics and forces in st.
+template <class S>
+void assemble(const Model& model, State<S>& st, double* mass) {
+  std::fill(st.h.begin(), st.h.end(), S{});
+  std::fill(st.g.begin(), st.g.end(), S{});
+  for (int i = 0; i < model.body_count(); ++i) {
+    const Body& b = model.body(i);
+    const auto ii = static_cast<std::size_t>(i);
+    const BodyState<S>& bs = st.bodies[ii];
+    const Mat3<S> Phi = bs.R * convert_mat<S>(b.inertia_kg_m2) * transpose(bs.R);
+    const Vec3<S> f_lin = bs.a_bias * b.mass_kg;
+    const Vec3<S> f_ang = Phi * bs.alpha_bias + cross(bs.omega, Phi * bs.omega);
+    const Vec3<S>& F = st.force[ii];
+    const Vec3<S>& T = st.torque[ii];
+    const std::size_t n = b.coordinates.size();
+    const auto off = static_cast<std::size_t>(b.partial_offset);
+    for (std::size_t k = 0; k < n; ++k) {
+      const auto j = static_cast<std::size_t>(b.coordinates[k]);
+      const Vec3<S>& dk = st.d[off + k];
+      const Vec3<S>& tk = st.theta[off + k];
+      st.h[j] += dot(dk, f_lin) + dot(tk, f_ang);
+      st.g[j] += dot(dk, F) + dot(tk, T);
+    }
+    if constexpr (std::is_same_v<S, double>) {
+      if (mass != nullptr) {
+        for (std::size_t l = 0; l < n; ++l) {
+          const Vec3<double> It = Phi * st.theta[off + l];
+          for (std::size_t k = 0; k <= l; ++k) {
+            const double v = b.mass_kg * dot(st.d[off + k], st.d[off + l]) + dot(st.theta[off + k], It);
+            mass[b.mass_slots[k * n + l]] += v;
+            if (k != l) mass[b.mass_slots[l * n + k]] += v;
+          }
+        }
+      }
+    }
+  }
+}
+
+void load(State<double>& st, const Eigen::VectorXd& q, const Eigen::VectorXd& qd, double t) {
+  RAILVIB_ASSERT(q.size() == static_cast<Eigen::Index>(st.q.size()) && qd.size() == q.size(),
+                 "q and q̇ must have the model's size");
+  std::copy(q.data(), q.data() + q.size(), st.q.begin());
+  std::copy(qd.data(), qd.data() + qd.size(), st.qd.begin());
+  st.t = t;
+}
+
+}  // namespace
+
+void update_kinematics(const Model& model, Workspace& ws, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                       double t) {
+  load(ws.state, q, qd, t);
+  kinematics(model, ws.state);
+}
+
+void evaluate(const Model& model, Workspace& ws, const Eigen::VectorXd& q, const Eigen::VectorXd& qd, double t) {
+  update_kinematics(model, ws, q, qd, t);
+  apply_forces(model, ws.state, ws.point_force_n);
+  double* mass = ws.M.valuePtr();
+  std::fill(mass, mass + ws.M.nonZeros(), 0.0);
+  assemble(model, ws.state, mass);
+  std::copy(ws.state.h.begin(), ws.state.h.end(), ws.h.data());
+  std::copy(ws.state.g.begin(), ws.state.g.end(), ws.g.data());
+}
+
+void tangent(const Model& model, Workspace& ws, const Eigen::VectorXd& q, const Eigen::VectorXd& qd, double t,
+             Eigen::MatrixXd& K, Eigen::MatrixXd& C) {
+  const int n = model.dofs();
+  K.resize(n, n);
+  C.resize(n, n);
+  State<Dual>& st = ws.dual;
+  st.t = t;
+  for (int pass = 0; pass < 2 * n; ++pass) {
+    const int l = pass % n;
+    const bool wrt_rate = pass >= n;
+    for (int j = 0; j < n; ++j) {
+      const auto jj = static_cast<std::size_t>(j);
+      st.q[jj] = Dual(q[j], (!wrt_rate && j == l) ? 1.0 : 0.0);
+      st.qd[jj] = Dual(qd[j], (wrt_rate && j == l) ? 1.0 : 0.0);
+    }
+    kinematics(model, st);
+    apply_forces(model, st, ws.point_force_n);
+    assemble(model, st, nullptr);
+    Eigen::MatrixXd& target = wrt_rate ? C : K;
+    for (int j = 0; j < n; ++j) {
+      const auto jj = static_cast<std::size_t>(j);
+      target(j, l) = st.h[jj].d - st.g[jj].d;
+    }
+  }
+}
+
+double kinetic_energy(const Model& model, const Workspace& ws) {
+  double T = 0;
+  for (int i = 0; i < model.body_count(); ++i) {
+    const BodyState<double>& b = ws.body(i);
+    const Mat3<double> Phi = b.R * model.body(i).inertia_kg_m2 * transpose(b.R);
+    T += 0.5 * model.body(i).mass_kg * dot(b.v, b.v) + 0.5 * dot(b.omega, Phi * b.omega);
+  }
+  return T;
+}
+
+double potential_energy(const Model& model, Workspace& ws) {
+  double V = 0;
+  for (int i = 0; i < model.body_count(); ++i) V -= model.body(i).mass_kg * dot(model.gravity_m_s2(), ws.body(i).e);
+  ForceContext<double> ctx(ws.state);
+  for (const SpringDamper& sp : model.springs()) {
+    double s = 0, sd = 0;
+    Vec3<double> u;
+    spring_state(sp, ctx, s, sd, u);
+    V += 0.5 * sp.stiffness_n_m * s * s;
+  }
+  for (const auto& f : model.forces()) V += f->potential_energy(ctx);
+  return V;
+}
+
+}  // namespace railvib::multibody
