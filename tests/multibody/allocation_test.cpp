@@ -18,6 +18,10 @@ namespace {
 std::atomic<long> g_allocations{0};
 }
 
+// GCC, once it inlines these into std::allocator, flags malloc/free behind
+// new/delete as mismatched; here the pairing is exactly what is intended.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
 void* operator new(std::size_t n) {
   ++g_allocations;
   if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
@@ -35,6 +39,7 @@ void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 void operator delete(void* p, const std::nothrow_t&) noexcept { std::free(p); }
 void operator delete[](void* p, const std::nothrow_t&) noexcept { std::free(p); }
+#pragma GCC diagnostic pop
 
 using namespace railvib::multibody;
 
