@@ -37,11 +37,13 @@ Study read(std::shared_ptr<study::Document> doc) {
   }
   if (auto t = root.optional_table("track")) s.track = track::read_track_config(*t);
   if (auto t = root.optional_table("receptance")) s.receptance = read_receptance(*t);
+  if (auto t = root.optional_table("soil")) s.soil = soil::read_soil_config(*t);
   if (auto t = root.optional_table("foundation")) {
     FoundationSpec f;
     f.model = t->string("model");
     f.where = t->where("model");
     f.parameters = t->parameters({"model"});
+    soil::add_host_parameters(s.soil ? &*s.soil : nullptr, s.track ? &*s.track : nullptr, f.parameters);
     s.foundation_model = s.plugin_loader().make_foundation(f.model, f.parameters);
     s.foundation = std::move(f);
   }

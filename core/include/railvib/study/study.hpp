@@ -11,6 +11,7 @@
 
 #include <railvib/host/plugin_loader.hpp>
 #include <railvib/study/document.hpp>
+#include <railvib/soil/layered_soil.hpp>
 #include <railvib/track/track_config.hpp>
 
 namespace railvib {
@@ -37,6 +38,7 @@ struct Study {
   std::optional<track::TrackConfig> track;
   std::optional<FoundationSpec> foundation;
   std::optional<ReceptanceConfig> receptance;
+  std::optional<soil::SoilConfig> soil;  ///< [soil]; its layers also reach the [foundation] plugin (soil::add_host_parameters)
   std::shared_ptr<const Foundation> foundation_model;  ///< made at load time (validates [foundation])
 
   [[nodiscard]] const std::filesystem::path& file() const { return document->file(); }

@@ -1,0 +1,88 @@
+#pragma once
+// Identification of the CLM foundation (Kouroussis et al. 2011; paper §4.3,
+// Fig. 8b) from the layered soil: the CLM parameters (m_f, k_f, d_f, k_c,
+// d_c) whose dynamic flexibility between sleepers matches the soil's
+// footprint flexibility (footprint.hpp) over a frequency band.
+//
+// Model: an infinite chain, per sleeper s = k_f + iωd_f − ω²m_f to the
+// bedrock and t = k_c + iωd_c to each neighbour. Its flexibility between
+// sleepers n apart is F_n = z^{|n|} / √(s (s + 4t)), z the root of
+// t z² − (s + 2t) z + t = 0 with |z| < 1.
+// Target: F_0, F_1, F_2 of the soil (or a CSV of F_0, F_1) at log-spaced
+// frequencies in the band. Residuals: the complex logarithm ln(F_clm/F_target)
+// (real part = level error in nepers, imaginary part = phase error),
+// weighted 1, 0.7, 0.5 for n = 0, 1, 2.
+// Solver: Levenberg–Marquardt on scaled parameters, from a few starts, with
+// the passivity bounds d_c ≥ −d_f/4 and k_c ≥ −k_f/4 (foundations/clm/clm.cpp)
+// enforced by projection. An unconstrained fit is run as well; when it is
+// better and not passive, the report says so and the passive one is kept.
+#include <complex>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <railvib/core/parameters.hpp>
+#include <railvib/soil/footprint.hpp>
+#include <railvib/soil/layered_soil.hpp>
+
+namespace railvib::soil {
+
+struct ClmParameters {
+  double mass_kg = 0;
+  double k_n_m = 0;
+  double c_ns_m = 0;
+  double k_coupling_n_m = 0;
+  double c_coupling_ns_m = 0;
+  [[nodiscard]] bool passive() const {
+    return mass_kg >= 0 && k_n_m > 0 && c_ns_m >= 0 && c_ns_m + 4 * std::min(c_coupling_ns_m, 0.0) >= 0 &&
+           k_n_m + 4 * std::min(k_coupling_n_m, 0.0) >= 0;
+  }
+};
+
+/// Flexibility F_n of the infinite CLM chain [m/N] at ω (e^{+iωt}).
+[[nodiscard]] std::complex<double> clm_chain_flexibility(const ClmParameters& p, double omega_rad_s, int n);
+
+/// What to fit: the soil (layers + footprint + spacing) or a target CSV.
+struct ClmFitSpec {
+  std::vector<Layer> layers;
+  Footprint footprint;
+  double spacing_m = 0.6;
+  double f_lo_hz = 1;
+  double f_hi_hz = 100;
+  int frequencies = 24;
+  /// CSV of frequency_hz,direct_re,direct_im[,cross_re,cross_im]: the
+  /// flexibility [m/N] of a footprint (direct) and to its neighbour (cross).
+  std::filesystem::path target_csv;
+};
+
+struct ClmFit {
+  ClmParameters parameters;
+  bool bound_active = false;  ///< a passivity bound limits the fit
+  std::string note;           ///< what the passivity check found
+  double max_error_db = 0;    ///< over the band, direct flexibility |20 log10(F_clm/F_target)|
+  double rms_error_db = 0;
+  double max_phase_error_deg = 0;
+  double max_cross_error_db = 0;  ///< same for the neighbour flexibility
+  std::vector<double> frequency_hz;
+  std::vector<std::complex<double>> target_direct, target_cross, fitted_direct, fitted_cross;
+  ClmFitSpec spec;
+};
+
+/// Reads [foundation] keys of "impedance-fitted": `band = [f_lo, f_hi]` Hz
+/// (default [1, 100]), `frequencies` (default 24), `target` (CSV path,
+/// relative to the study's folder), and the host's reserved soil.* / track.*
+/// keys (layered_soil.hpp). Without `target` the study needs [soil] and the
+/// sleeper footprint ([track.sleeper] length, width).
+[[nodiscard]] ClmFitSpec clm_fit_spec_from_parameters(const Parameters& p);
+
+/// Fits; throws NumericalError when no passive fit exists.
+[[nodiscard]] ClmFit fit_clm(const ClmFitSpec& spec);
+
+/// Human-readable summary (parameters, errors, passivity note).
+[[nodiscard]] std::string describe(const ClmFit& fit);
+
+/// clm_fit.csv (parameter,value: the five parameters in SI units and the
+/// errors) and clm_fit.toml (a [foundation] section for model = "clm").
+void write_clm_fit(const ClmFit& fit, const std::filesystem::path& csv, const std::filesystem::path& toml);
+
+}  // namespace railvib::soil

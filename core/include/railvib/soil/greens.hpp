@@ -1,0 +1,75 @@
+#pragma once
+// Surface Green's functions of a layered soil (layered_soil.hpp) for a
+// vertical harmonic load on the surface: a point load, a uniform load over a
+// disc, and the mean displacement over a disc due to a uniform load over an
+// equal disc (the building block of rigid-ish footprints, footprint.hpp).
+// Displacements are per unit total load [m/N], e^{+iωt}; vertical is positive
+// in the direction of the load, radial positive away from the load.
+//
+// Wavenumber integration (one set of quadrature nodes per frequency, shared
+// by every distance):
+//   u(r) = (1/2π) ∫_0^∞ [G(k) − G_s(k)] S(k) J_n(kr) k dk + u_s(r),
+// with G_s = G_zz(∞)/k the static kernel of the top layer, whose spatial
+// field u_s is added in closed form (Boussinesq point: (1 − ν)/(2πμ* r);
+// uniform disc: complete elliptic integrals; disc-to-disc mean at r ≥ 6a:
+// 1/r (1 + a²/4r² + 15a⁴/64r⁴)). S(k) is the load shape (1, 2J1(ka)/ka or
+// its square). The remainder decays like k⁻² so the integral is cut at
+// k_c = max(2 k_s,max, 8/h_top) with a C∞ taper over [k_c, k_c + Δ],
+// Δ ≥ max(k_c, 25/r_min): a smooth cut produces no end-point ripple in r.
+//   - [0, k_c]: adaptive Gauss–Kronrod (15/7) panels on G(k)·k, started at
+//     the body-wave branch points and refined until the Kronrod–Gauss
+//     difference is below 1e-9 of ∫|G k| dk, which resolves the surface-wave
+//     poles (their width is ≈ β k_R with damping β);
+//   - every panel at most 4π/r_max wide (two periods of J_n at the largest
+//     r), so oscillation at 100 m is integrated as well as near the source.
+// Disc-to-disc means closer than 6a (overlapping or touching discs) are
+// integrated without subtraction up to k = 80/a, plus the analytic k⁻³
+// tail at r = 0.
+// Accuracy (tests/soil/greens_test.cpp, docs/soil.md): better than 1e-4
+// relative against Boussinesq (static) and within 0.3 % / 0.2° of the
+// Rayleigh-pole far field at 20 wavelengths; the undamped limit needs a
+// small damping (β ≥ 1e-3), which is physical for soils.
+#include <complex>
+#include <vector>
+
+#include <railvib/soil/layered_soil.hpp>
+
+namespace railvib::soil {
+
+enum class LoadShape {
+  point,      ///< a point load; r > 0
+  disc,       ///< uniform pressure over a disc of radius a; any r ≥ 0
+  disc_mean,  ///< mean over a disc of radius a centred at r, load uniform over an equal disc at 0
+};
+
+struct Source {
+  LoadShape shape = LoadShape::point;
+  double radius_m = 0;  ///< disc radius (disc shapes)
+};
+
+struct SurfaceResponse {
+  std::vector<Complex> uz;  ///< vertical [m/N]
+  std::vector<Complex> ur;  ///< radial [m/N] (empty unless asked; not for disc_mean)
+};
+
+/// Surface displacement at each distance r (m from the load centre) for a
+/// unit total vertical load. `tolerance` is the target relative accuracy of
+/// the wavenumber truncation (the cost grows like tolerance^{-1/4}). Throws
+/// std::invalid_argument for r ≤ 0 with a point load, r < 0, or a disc
+/// radius ≤ 0.
+[[nodiscard]] SurfaceResponse surface_response(const LayeredSoil& soil, const Source& source,
+                                               const std::vector<double>& radii_m, bool radial = false,
+                                               double tolerance = 1e-5);
+
+/// Convenience: vertical point-load Green's function u_z(f, r) on a grid,
+/// row-major (frequency, distance), for `railvib soil`. Frequencies are
+/// shared among `threads` (≤ 0: hardware concurrency). f = 0 is evaluated at
+/// 1e-3 Hz (the static limit of this formulation is degenerate).
+[[nodiscard]] std::vector<Complex> point_greens_table(const std::vector<Layer>& layers,
+                                                      const std::vector<double>& frequencies_hz,
+                                                      const std::vector<double>& distances_m, int threads = 0);
+
+/// The frequency at which a requested f is evaluated (f, or 1e-3 Hz for f < 1e-3).
+[[nodiscard]] double evaluated_frequency_hz(double f_hz);
+
+}  // namespace railvib::soil

@@ -1,0 +1,121 @@
+#include "quadrature.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace railvib::soil::detail {
+
+namespace {
+
+// Gauss–Kronrod 15/7 (QUADPACK qk15): Kronrod nodes x[0..7] (x[7] = 0),
+// Kronrod weights wk, Gauss weights wg for the odd-indexed nodes.
+constexpr double kX[8] = {0.991455371120812639206854697526329, 0.949107912342758524526189684047851,
+                          0.864864423359769072789712788640926, 0.741531185599394439863864773280788,
+                          0.586087235467691130294144845693013, 0.405845151377397166906606412076961,
+                          0.207784955007898467600689403773245, 0.0};
+constexpr double kWk[8] = {0.022935322010529224963732008058970, 0.063092092629978553290700663189204,
+                           0.104790010322250183839876322541518, 0.140653259715525918745189590510238,
+                           0.169004726639267902826583426598550, 0.190350578064785409913256402421014,
+                           0.204432940075298892414161999234649, 0.209482141084727828012999174891714};
+constexpr double kWg[4] = {0.129484966168869693270611432679082, 0.279705391489276667901467771423780,
+                           0.381830050505118944950369775488975, 0.417959183673469387755102040816327};
+
+struct Panel {
+  double a, b;
+  SurfaceKernel g[15];
+  Complex kronrod;
+  double abs_kronrod;
+  double error;
+  int depth;
+};
+
+double node(const Panel& p, int i) {
+  const double c = 0.5 * (p.a + p.b), h = 0.5 * (p.b - p.a);
+  return i < 7 ? c - h * kX[i] : (i == 7 ? c : c + h * kX[14 - i]);
+}
+double kronrod_weight(int i) { return i < 8 ? kWk[i] : kWk[14 - i]; }
+
+Panel evaluate(const LayeredSoil& soil, double a, double b, int depth) {
+  Panel p;
+  p.a = a;
+  p.b = b;
+  p.depth = depth;
+  const double h = 0.5 * (b - a);
+  Complex k15 = 0, g7 = 0;
+  double abs15 = 0;
+  for (int i = 0; i < 15; ++i) {
+    const double k = node(p, i);
+    p.g[i] = soil.kernel(k);
+    const Complex f = p.g[i].zz * k;
+    k15 += kronrod_weight(i) * f;
+    abs15 += kronrod_weight(i) * std::abs(f);
+    const int j = i < 8 ? i : 14 - i;  // distance from the ends in the node table
+    if (j % 2 == 1) g7 += kWg[j / 2] * f;
+  }
+  p.kronrod = k15 * h;
+  p.abs_kronrod = abs15 * h;
+  p.error = std::abs(k15 - g7) * h;
+  return p;
+}
+
+void emit(const Panel& p, Nodes& n) {
+  const double h = 0.5 * (p.b - p.a);
+  for (int i = 0; i < 15; ++i) {
+    n.k.push_back(node(p, i));
+    n.w.push_back(kronrod_weight(i) * h);
+    n.g.push_back(p.g[i]);
+  }
+}
+
+}  // namespace
+
+Nodes wavenumber_nodes(const LayeredSoil& soil, double k_adapt, double k_end, double max_width) {
+  Nodes out;
+  std::vector<double> breaks{0.0};
+  for (double b : soil.branch_points())
+    if (b > 0 && b < k_adapt) breaks.push_back(b);
+  breaks.push_back(k_adapt);
+  std::sort(breaks.begin(), breaks.end());
+  const double start_width = std::min(k_adapt / 64, max_width);
+  std::vector<Panel> todo;
+  for (std::size_t i = 0; i + 1 < breaks.size(); ++i) {
+    const double a = breaks[i], b = breaks[i + 1];
+    if (!(b > a)) continue;
+    const int m = std::max(1, static_cast<int>(std::ceil((b - a) / start_width)));
+    for (int j = 0; j < m; ++j) todo.push_back(evaluate(soil, a + (b - a) * j / m, a + (b - a) * (j + 1) / m, 0));
+  }
+  double scale = 0;
+  for (const auto& p : todo) scale += p.abs_kronrod;
+  const double tol = 1e-9 * scale;
+  std::vector<Panel> done;
+  while (!todo.empty()) {
+    Panel p = std::move(todo.back());
+    todo.pop_back();
+    if (p.error <= std::max(tol, 1e-10 * p.abs_kronrod) || p.depth >= 40 || (p.b - p.a) < 1e-12 * k_adapt) {
+      done.push_back(std::move(p));
+      continue;
+    }
+    const double m = 0.5 * (p.a + p.b);
+    todo.push_back(evaluate(soil, p.a, m, p.depth + 1));
+    todo.push_back(evaluate(soil, m, p.b, p.depth + 1));
+  }
+  std::sort(done.begin(), done.end(), [](const Panel& x, const Panel& y) { return x.a < y.a; });
+  for (const auto& p : done) {
+    const double w = p.b - p.a;
+    if (w <= max_width) {
+      emit(p, out);
+      continue;
+    }
+    const int m = static_cast<int>(std::ceil(w / max_width));
+    for (int j = 0; j < m; ++j) emit(evaluate(soil, p.a + w * j / m, p.a + w * (j + 1) / m, 0), out);
+  }
+  if (k_end > k_adapt) {
+    const double w = k_end - k_adapt;
+    const int m = std::max(4, static_cast<int>(std::ceil(w / max_width)));
+    for (int j = 0; j < m; ++j) emit(evaluate(soil, k_adapt + w * j / m, k_adapt + w * (j + 1) / m, 0), out);
+  }
+  return out;
+}
+
+}  // namespace railvib::soil::detail
