@@ -1,0 +1,33 @@
+// Newmark integrator plugin (paper §5: "Newmark-1/4", the average
+// acceleration rule, is the default).
+//
+// Study keys ([simulation] integrator = "newmark"; parameters in
+// [simulation.newmark]): beta = 0.25, gamma = 0.5, tolerance = 1e-10
+// (relative, on the acceleration increment), abs_tolerance = 1e-12 m/s²,
+// max_iterations = 25.
+#include <sstream>
+
+#include "common/newmark_family.hpp"
+
+namespace {
+
+railvib::integrators::NewmarkParameters read(const railvib::Parameters& p) {
+  railvib::integrators::NewmarkParameters n;
+  n.gamma = p.number_or("gamma", 0.5);
+  n.beta = p.number_or("beta", 0.25);
+  if (n.gamma < 0.5) p.fail("gamma", "must be >= 0.5: smaller values amplify the solution (unstable)");
+  if (n.beta < 0 || n.beta > 0.5) p.fail("beta", "must be in [0, 0.5]");
+  railvib::integrators::read_newmark_tolerances(p, n);
+  return n;
+}
+
+class Newmark final : public railvib::integrators::NewmarkFamily {
+ public:
+  explicit Newmark(const railvib::Parameters& p) : NewmarkFamily(read(p)) {}
+  int order() const override { return p_.gamma == 0.5 ? 2 : 1; }
+  bool is_explicit() const override { return false; }
+};
+
+}  // namespace
+
+RAILVIB_INTEGRATOR_PLUGIN("newmark", "1.0.0", "Newmark beta-gamma, implicit, modified Newton (default: average acceleration)", Newmark)

@@ -1,0 +1,78 @@
+// Dormand–Prince 5(4) with step-size control, from Boost.Odeint
+// (controlled runge_kutta_dopri5). dt is the initial step; each step() makes
+// one accepted step, never past t_end.
+// Study keys ([simulation.dopri5]): abs_tolerance = 1e-9, rel_tolerance = 1e-7,
+// dt_min = 1e-12 s (a smaller accepted step is an error).
+#include <cmath>
+#include <sstream>
+
+#include <boost/numeric/odeint.hpp>
+
+#include "common/odeint_system.hpp"
+
+namespace {
+
+using railvib::integrators::OdeState;
+namespace odeint = boost::numeric::odeint;
+
+class Dopri5 final : public railvib::Integrator {
+ public:
+  explicit Dopri5(const railvib::Parameters& p)
+      : abs_(railvib::require_positive(p, "abs_tolerance", p.number_or("abs_tolerance", 1e-9))),
+        rel_(railvib::require_positive(p, "rel_tolerance", p.number_or("rel_tolerance", 1e-7))),
+        dt_min_(railvib::require_positive(p, "dt_min", p.number_or("dt_min", 1e-12))),
+        stepper_(odeint::make_controlled(abs_, rel_, odeint::runge_kutta_dopri5<OdeState>())) {}
+
+  void initialize(railvib::DynamicSystem& system, railvib::IntegratorState& s, double dt) override {
+    dt_ = dt;
+    railvib::integrators::pack(s, x_);
+    s.qdd.resize(system.size());
+    q_.resize(system.size());
+    qd_.resize(system.size());
+  }
+
+  bool step(railvib::DynamicSystem& system, railvib::IntegratorState& s, double t_end, std::string& why) override {
+    railvib::integrators::OdeintSystem ode(system, q_, qd_, s.qdd);
+    for (int tries = 0; tries < 500; ++tries) {
+      double h = std::min(dt_, t_end - s.t);
+      if (!(h > 0)) {
+        why = "no time left to step (t_end <= t)";
+        return false;
+      }
+      const bool capped = h < dt_;
+      double t = s.t;
+      if (stepper_.try_step(ode, x_, t, h) == odeint::success) {
+        if (!railvib::integrators::finite_state(x_, t, why, h)) return false;
+        s.t = t;
+        if (!capped) dt_ = h;  // the controller's proposal for the next step
+        railvib::integrators::unpack(x_, s);
+        dxdt_.resize(x_.size());
+        ode(x_, dxdt_, s.t);
+        return true;
+      }
+      dt_ = h;
+      if (dt_ < dt_min_) {
+        std::ostringstream m;
+        m << "step size fell below dt_min = " << dt_min_ << " s at t = " << s.t << " s";
+        why = m.str();
+        return false;
+      }
+    }
+    why = "step-size control failed 500 times in a row";
+    return false;
+  }
+
+  int order() const override { return 5; }
+  bool is_explicit() const override { return true; }
+
+ private:
+  double abs_, rel_, dt_min_;
+  double dt_ = 0;
+  OdeState x_, dxdt_;
+  Eigen::VectorXd q_, qd_;
+  odeint::controlled_runge_kutta<odeint::runge_kutta_dopri5<OdeState>> stepper_;
+};
+
+}  // namespace
+
+RAILVIB_INTEGRATOR_PLUGIN("dopri5", "1.0.0", "Dormand-Prince 5(4) with step-size control (Boost.Odeint)", Dopri5)

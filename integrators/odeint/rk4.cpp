@@ -1,0 +1,58 @@
+// Classical fourth-order Runge–Kutta, fixed step, from Boost.Odeint
+// (runge_kutta4). Explicit: needs q̈ = a(q, q̇, t) from the system and a step
+// below the stability limit of its stiffest mode (≈ 2.8/ω_max).
+// Study keys ([simulation.rk4]): none.
+#include <cmath>
+
+#include <boost/numeric/odeint.hpp>
+
+#include "common/odeint_system.hpp"
+
+namespace {
+
+using railvib::integrators::OdeState;
+
+class Rk4 final : public railvib::Integrator {
+ public:
+  explicit Rk4(const railvib::Parameters&) {}
+
+  void initialize(railvib::DynamicSystem& system, railvib::IntegratorState& s, double dt) override {
+    dt_ = dt;
+    railvib::integrators::pack(s, x_);
+    s.qdd.resize(system.size());
+    q_.resize(system.size());
+    qd_.resize(system.size());
+  }
+
+  bool step(railvib::DynamicSystem& system, railvib::IntegratorState& s, double t_end, std::string& why) override {
+    const double h = std::min(dt_, t_end - s.t);
+    if (!(h > 0)) {
+      why = "no time left to step (t_end <= t)";
+      return false;
+    }
+    railvib::integrators::OdeintSystem ode(system, q_, qd_, s.qdd);
+    stepper_.do_step(ode, x_, s.t, h);
+    s.t += h;
+    if (!railvib::integrators::finite_state(x_, s.t, why, h)) return false;
+    railvib::integrators::unpack(x_, s);
+    ode(x_, dxdt_scratch(), s.t);  // q̈ at the new state, for the caller
+    return true;
+  }
+
+  int order() const override { return 4; }
+  bool is_explicit() const override { return true; }
+
+ private:
+  OdeState& dxdt_scratch() {
+    dxdt_.resize(x_.size());
+    return dxdt_;
+  }
+  double dt_ = 0;
+  OdeState x_, dxdt_;
+  Eigen::VectorXd q_, qd_;
+  boost::numeric::odeint::runge_kutta4<OdeState> stepper_;
+};
+
+}  // namespace
+
+RAILVIB_INTEGRATOR_PLUGIN("rk4", "1.0.0", "classical Runge-Kutta 4, fixed step (Boost.Odeint)", Rk4)
