@@ -200,6 +200,68 @@ SurfaceResponse surface_response(const LayeredSoil& soil, const Source& source, 
   return out;
 }
 
+std::vector<Complex> surface_response_grid(const LayeredSoil& soil, const Source& source, double r0, double dr,
+                                           std::size_t count, double tolerance) {
+  if (source.shape == LoadShape::disc_mean) throw std::invalid_argument("surface_response_grid: point or disc loads only");
+  if (!(r0 > 0) || !(dr > 0) || count == 0) throw std::invalid_argument("surface_response_grid: needs r0 > 0, dr > 0, count > 0");
+  const double a = source.radius_m;
+  if (source.shape == LoadShape::disc && !(a > 0)) throw std::invalid_argument("surface_response_grid: disc radius must be > 0");
+  const double ks = soil.max_shear_wavenumber();
+  const double h = soil.top_thickness_m();
+  const double k_c = std::max(2 * ks, h > 0 ? 8 / h : 0.0);
+  const Complex zs = soil.zz_static();
+  const double r_min = r0, r_max = r0 + dr * static_cast<double>(count - 1);
+  const double alpha = 0.5 * ks;
+  const Complex c3 = tail_coefficient(soil, std::max(50 * ks, h > 0 ? 20 / h : 0.0));
+  double m = 6;
+  while (m * m * m * m * std::sqrt(std::max(1.0, m * ks * r_min)) < 1 / tolerance && m < 1e3) m *= 1.1;
+  double k_end = std::max(m * ks, h > 0 ? 10 / h : 0.0);
+  if (source.shape == LoadShape::disc && r_min < 4 * a) k_end = std::max(k_end, 10 / a);
+  const detail::Nodes nodes = detail::wavenumber_nodes(soil, std::min(k_c, k_end), k_end, 5 * kPi / r_max);
+
+  std::vector<double> inv_r(count), inv_sqrt_r(count);
+  for (std::size_t i = 0; i < count; ++i) {
+    const double r = r0 + dr * static_cast<double>(i);
+    inv_r[i] = 1 / r;
+    inv_sqrt_r[i] = 1 / std::sqrt(r);
+  }
+  std::vector<Complex> sum(count, 0.0);
+  constexpr double kAsymptotic = 25;
+  for (std::size_t j = 0; j < nodes.k.size(); ++j) {
+    const double k = nodes.k[j];
+    const double q = k * k + alpha * alpha;
+    const double shape = source.shape == LoadShape::disc ? disc_factor(k, a) : 1.0;
+    const Complex f = (nodes.g[j].zz - zs / k - c3 / (q * std::sqrt(q))) * (nodes.w[j] * shape * k / (2 * kPi));
+    std::size_t i = 0;
+    for (; i < count && k * (r0 + dr * static_cast<double>(i)) < kAsymptotic; ++i) {
+      sum[i] += f * bessel_j0(k * (r0 + dr * static_cast<double>(i)));
+    }
+    if (i == count) continue;
+    // J0(x) = √(2/πx) (P cos φ − Q sin φ), φ = x − π/4 (A&S 9.2.5, 9.2.9–10).
+    const double x0 = k * (r0 + dr * static_cast<double>(i));
+    Complex phasor = std::polar(1.0, x0 - kPi / 4);
+    const Complex step = std::polar(1.0, k * dr);
+    const double amp = std::sqrt(2 / (kPi * k));
+    const double ik = 1 / k;
+    for (; i < count; ++i) {
+      const double u = ik * inv_r[i];  // 1/x
+      const double u2 = u * u;
+      const double P = 1 - u2 * (9.0 / 128 - u2 * (3675.0 / 32768));
+      const double Q = -u * (1.0 / 8 - u2 * (75.0 / 1024));
+      sum[i] += f * (amp * inv_sqrt_r[i] * (P * phasor.real() - Q * phasor.imag()));
+      phasor *= step;
+    }
+  }
+  for (std::size_t i = 0; i < count; ++i) {
+    const double r = r0 + dr * static_cast<double>(i);
+    // Disc mean of e^{−αρ} beyond 3a: f + (a²/8)∇²f, ∇²f = (α² − α/r) f in the plane.
+    double e = std::exp(-alpha * r);
+    if (source.shape == LoadShape::disc) e = r > 3 * a ? e * (1 + a * a / 8 * (alpha * alpha - alpha / r)) : disc_mean_exp(alpha, a, r);
+    sum[i] += static_uz(source, zs, r) + c3 * e / (2 * kPi * alpha);
+  }
+  return sum;
+}
+
 double evaluated_frequency_hz(double f_hz) { return std::max(f_hz, 1e-3); }
 
 std::vector<Complex> point_greens_table(const std::vector<Layer>& layers, const std::vector<double>& f_hz,

@@ -39,4 +39,12 @@ struct Footprint {
                                                        const std::vector<std::array<double, 2>>& points,
                                                        double tolerance = 1e-5);
 
+/// The same as footprint_to_points for many points, through a table of the
+/// cell (or point) response on a uniform distance grid (surface_response_grid,
+/// step ≤ λ_s/20 and 4-point Lagrange interpolation: relative error below
+/// about 1e-4). Every point must be at r > 0 from every cell centre.
+[[nodiscard]] std::vector<Complex> footprint_to_points_table(const LayeredSoil& soil, const Footprint& footprint,
+                                                             const std::vector<std::array<double, 2>>& points,
+                                                             double tolerance = 1e-4);
+
 }  // namespace railvib::soil

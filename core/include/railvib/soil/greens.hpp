@@ -61,6 +61,14 @@ struct SurfaceResponse {
                                                const std::vector<double>& radii_m, bool radial = false,
                                                double tolerance = 1e-5);
 
+/// Vertical displacement on a uniform grid of distances r_i = r0 + i·dr,
+/// i < count (r0 > 0), for a point or disc load: the same integral as
+/// surface_response, with J0 at kr > 25 from its Hankel expansion advanced
+/// along the grid by phase rotation (several times faster; relative
+/// difference below 1e-7). Interpolate it (4-point Lagrange) for tables.
+[[nodiscard]] std::vector<Complex> surface_response_grid(const LayeredSoil& soil, const Source& source, double r0_m,
+                                                         double dr_m, std::size_t count, double tolerance = 1e-5);
+
 /// Convenience: vertical point-load Green's function u_z(f, r) on a grid,
 /// row-major (frequency, distance), for `railvib soil`. Frequencies are
 /// shared among `threads` (≤ 0: hardware concurrency). f = 0 is evaluated at

@@ -1,0 +1,137 @@
+// railvib freefield STUDY (--forces ground_forces.csv | --synthetic) -o DIR:
+// free-field vertical velocity at the [soil] receivers from per-sleeper
+// ground forces (free_field.hpp), with PPV, KB_Fmax and attenuation fits.
+#include <chrono>
+#include <cmath>
+#include <iostream>
+
+#include <railvib/analysis/attenuation.hpp>
+#include <railvib/analysis/din4150.hpp>
+#include <railvib/analysis/metrics.hpp>
+#include <railvib/io/csv.hpp>
+#include <railvib/io/output_dir.hpp>
+#include <railvib/study/study.hpp>
+
+#include "cli.hpp"
+#include "free_field.hpp"
+
+namespace railvib::cli {
+
+int run_freefield(int argc, char** argv) {
+  po::options_description options("options");
+  po::positional_options_description positional;
+  StudyArgs args;
+  std::filesystem::path forces_file, axles_file;
+  bool synthetic = false, abaqus = false;
+  double speed_kmh = 300, dt = 1e-3, duration = 0;
+  FreeFieldOptions ff;
+  add_study_options(options, positional, args, "freefield-out");
+  options.add_options()
+    ("forces", po::value<std::filesystem::path>(&forces_file), "ground_forces.csv (time_s, sleeper_<index>; N, positive downward)")
+    ("synthetic", po::bool_switch(&synthetic), "use a quasi-static moving-load passage instead of --forces")
+    ("axles", po::value<std::filesystem::path>(&axles_file), "with --synthetic: static_loads.csv of `railvib vehicle` (default: a Thalys-like train)")
+    ("speed-kmh", po::value<double>(&speed_kmh)->default_value(300), "with --synthetic: train speed")
+    ("dt", po::value<double>(&dt)->default_value(1e-3), "with --synthetic: time step [s]")
+    ("duration", po::value<double>(&duration)->default_value(0), "with --synthetic: record length [s] (0: until the train has left)")
+    ("f-max", po::value<double>(&ff.f_max_hz)->default_value(250), "highest frequency [Hz]")
+    ("impulse-duration", po::value<double>(&ff.impulse_s)->default_value(2.0), "assumed soil impulse-response length [s] (padding, coarse grid)")
+    ("abaqus", po::bool_switch(&abaqus), "also export the forces: ground_forces.csv and ground_forces_abaqus.inp")
+    ("threads", po::value<int>(&ff.threads)->default_value(0), "worker threads (0: all cores)");
+  if (!parse(argc, argv, "railvib freefield STUDY (--forces FILE | --synthetic) [-o DIR] [--set key=value]...",
+             "Vertical ground velocity at the [soil] receivers (m from the track centre line,\n"
+             "abreast of the central sleeper) from per-sleeper ground forces: FFT, soil transfer\n"
+             "functions from every sleeper footprint ([track.sleeper] length, width), sum, inverse FFT.\n"
+             "Writes ground_velocity.csv (time_s, receiver_<d>m; m/s, upward), metrics.csv\n"
+             "(receiver_m, ppv_m_s, kb_fmax) and attenuation.csv (power-law fits y = A d^-n).",
+             options, positional)) {
+    return 0;
+  }
+  if (synthetic == !forces_file.empty()) throw po::error("give exactly one of --forces FILE and --synthetic");
+  const Study study = load_study(args.study, args.overrides);
+  const auto& tc = study.require_track();
+  if (!study.soil) throw InputError(study.document->root().where(), "soil", "this command needs a [soil] section");
+  const auto& sc = *study.soil;
+  if (sc.receivers_m.empty()) throw InputError(sc.where, "soil.receivers", "missing: this command needs receiver distances");
+  soil::Footprint fp{tc.sleeper_length_m, tc.sleeper_width_m};
+  if (!(fp.length_m > 0 && fp.width_m > 0)) {
+    std::cerr << "railvib freefield: note: no [track.sleeper] length/width: point loads at the sleeper centres\n";
+    fp = {};
+  }
+
+  soil::GroundForces forces;
+  if (synthetic) {
+    if (!(speed_kmh > 0) || !(dt > 0)) throw po::error("--speed-kmh and --dt must be > 0");
+    std::shared_ptr<const Foundation> foundation = study.require_foundation();
+    std::string why;
+    if (!foundation->supports_time_domain(&why)) {
+      std::cerr << "railvib freefield: note: static influence line on a rigid subgrade (the study's foundation has no static stiffness)\n";
+      foundation = study.plugin_loader().make_foundation("winkler", Parameters("foundation", {}));
+    }
+    const track::TrackModel model(tc, foundation);
+    const auto axles = axles_file.empty() ? soil::thalys_like_axles() : soil::read_axles(axles_file);
+    const double v = speed_kmh / 3.6;
+    double length = 0;
+    for (const auto& a : axles) length = std::max(length, -a.x0_m);
+    const double lead_in = 10;
+    const double T = duration > 0 ? duration : (lead_in + model.flexible_end_x() + length + 10) / v;
+    forces = soil::synthetic_ground_forces(model, axles, v, dt, T, lead_in);
+  } else {
+    forces = soil::read_ground_forces(forces_file);
+  }
+  for (int s : forces.sleeper) {
+    if (s >= tc.sleepers) throw InputError({forces_file.string(), 1, 1}, "sleeper_" + std::to_string(s), "beyond the track's sleepers");
+  }
+
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto r = free_field_velocity(forces, sc.layers, fp, tc.spacing_m, tc.sleepers / 2, sc.receivers_m, ff);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  io::OutputDir out(args.output);
+  std::vector<std::string> header{"time_s"};
+  for (double d : sc.receivers_m) header.push_back("receiver_" + io::format_number(d) + "m");
+  {
+    io::CsvWriter csv(out.file("ground_velocity.csv"), header);
+    std::vector<double> row(header.size());
+    for (std::size_t i = 0; i < r.time_s.size(); ++i) {
+      row[0] = r.time_s[i];
+      for (std::size_t j = 0; j < r.velocity_m_s.size(); ++j) row[j + 1] = r.velocity_m_s[j][i];
+      csv.row(row);
+    }
+    csv.close();
+  }
+  std::vector<double> ppv, kb;
+  {
+    io::CsvWriter csv(out.file("metrics.csv"), {"receiver_m", "ppv_m_s", "kb_fmax"});
+    for (std::size_t j = 0; j < r.velocity_m_s.size(); ++j) {
+      std::vector<double> mm(r.velocity_m_s[j]);
+      for (double& x : mm) x *= 1e3;
+      ppv.push_back(analysis::ppv(r.velocity_m_s[j]));
+      kb.push_back(analysis::din4150_kb(mm, forces.dt_s()).kb_fmax);
+      csv.row({sc.receivers_m[j], ppv.back(), kb.back()});
+      std::cout << "  receiver " << sc.receivers_m[j] << " m: PPV " << ppv.back() * 1e3 << " mm/s, KB_Fmax " << kb.back() << "\n";
+    }
+    csv.close();
+  }
+  if (sc.receivers_m.size() >= 3) {
+    io::CsvWriter csv(out.file("attenuation.csv"), {"quantity", "A", "n", "r2"});
+    for (auto [name, y] : {std::pair{"ppv_m_s", &ppv}, std::pair{"kb_fmax", &kb}}) {
+      try {
+        const auto fit = analysis::fit_power_law(sc.receivers_m, *y);
+        csv.row(name, {fit.A, fit.n, fit.r2});
+        std::cout << "  " << name << " ~ d^-" << fit.n << " (r2 " << fit.r2 << ")\n";
+      } catch (const std::invalid_argument& e) {
+        std::cerr << "railvib freefield: warning: no attenuation fit for " << name << ": " << e.what() << "\n";
+      }
+    }
+    csv.close();
+  }
+  if (synthetic || abaqus) soil::write_ground_forces(forces, out.file("ground_forces.csv"));
+  if (abaqus) soil::write_abaqus_loads(forces, out.file("ground_forces_abaqus.inp"));
+  out.commit();
+  std::cout << "freefield: " << forces.sleeper.size() << " sleepers, " << forces.time_s.size() << " samples, "
+            << sc.receivers_m.size() << " receivers, FFT " << r.n_fft << ", " << r.coarse_frequencies
+            << " soil frequencies (df " << r.coarse_df_hz << " Hz) in " << seconds << " s -> " << out.target().string() << "\n";
+  return 0;
+}
+
+}  // namespace railvib::cli
