@@ -204,3 +204,24 @@ TEST_CASE("bad layers are refused") {
   const LayeredSoil ok({{0, 100e6, 0.3, 2000, 0}}, 1.0);
   CHECK_THROWS(surface_response(ok, Source{}, {0.0}));
 }
+
+TEST_CASE("grid evaluation and the near/far disc paths agree with the direct integral") {
+  const std::vector<Layer> layers{{2.7, 129e6, 0.3, 1600, 0.025}, {3.9, 227e6, 0.3, 2000, 0.025}, {0, 659e6, 0.3, 2000, 0.025}};
+  for (double f : {3.0, 80.0}) {
+    const LayeredSoil soil(layers, 2 * kPi * f);
+    // Grid: the Hankel expansion of J0 beyond kr = 25 is accurate to ~1e-9;
+    // both use the same nodes, so 1e-6 bounds the expansion error only.
+    const Source disc{LoadShape::disc, 0.17};
+    const auto g = railvib::soil::surface_response_grid(soil, disc, 5.0, 0.25, 200);
+    std::vector<double> r;
+    for (int i = 0; i < 200; i += 17) r.push_back(5.0 + 0.25 * i);
+    const auto d = surface_response(soil, disc, r).uz;
+    for (std::size_t i = 0; i < r.size(); ++i) CHECK(std::abs(g[i * 17] - d[i]) <= 1e-6 * std::abs(d[i]) + 1e-18);
+    // Disc-to-disc mean: direct integration below 6a, subtraction with the
+    // static series above; the two paths must join (1e-3: the series'
+    // truncation at (a/r)⁴ and the near path's k = 80/a cut).
+    const double a = 0.17;
+    const auto m = surface_response(soil, Source{LoadShape::disc_mean, a}, {6 * a * (1 - 1e-9), 6 * a}).uz;
+    CHECK(std::abs(m[0] - m[1]) <= 1e-3 * std::abs(m[1]));
+  }
+}

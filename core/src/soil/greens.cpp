@@ -276,7 +276,9 @@ std::vector<Complex> point_greens_table(const std::vector<Layer>& layers, const 
       // Interleaved: the cost grows with frequency.
       for (std::size_t i = static_cast<std::size_t>(t); i < f_hz.size(); i += static_cast<std::size_t>(n_threads)) {
         const LayeredSoil soil(layers, 2 * kPi * evaluated_frequency_hz(f_hz[i]));
-        const auto u = surface_response(soil, Source{}, r).uz;
+        // Tighter than the default: the table is cheap and its far, damped
+        // values are small against the near-field scale the tolerance measures.
+        const auto u = surface_response(soil, Source{}, r, false, 1e-7).uz;
         std::copy(u.begin(), u.end(), out.begin() + static_cast<std::ptrdiff_t>(i * r.size()));
       }
     } catch (...) {
