@@ -37,6 +37,7 @@ Study read(std::shared_ptr<study::Document> doc) {
   }
   if (auto t = root.optional_table("track")) s.track = track::read_track_config(*t);
   if (auto t = root.optional_table("receptance")) s.receptance = read_receptance(*t);
+  if (auto t = root.optional_table("vehicle")) s.vehicle = vehicle::read_vehicle_config(*t, *doc);
   if (auto t = root.optional_table("soil")) s.soil = soil::read_soil_config(*t);
   if (auto t = root.optional_table("foundation")) {
     FoundationSpec f;
@@ -72,6 +73,11 @@ const ReceptanceConfig& Study::require_receptance() const {
 std::shared_ptr<const Foundation> Study::require_foundation() const {
   if (!foundation_model) throw InputError(document->root().where(), "foundation", "this command needs a [foundation] section");
   return foundation_model;
+}
+
+const vehicle::VehicleConfig& Study::require_vehicle() const {
+  if (!vehicle) throw InputError(document->root().where(), "vehicle", "this command needs a [vehicle] section");
+  return *vehicle;
 }
 
 }  // namespace railvib

@@ -13,6 +13,7 @@
 #include <railvib/study/document.hpp>
 #include <railvib/soil/layered_soil.hpp>
 #include <railvib/track/track_config.hpp>
+#include <railvib/vehicle/vehicle_config.hpp>
 
 namespace railvib {
 
@@ -38,6 +39,7 @@ struct Study {
   std::optional<track::TrackConfig> track;
   std::optional<FoundationSpec> foundation;
   std::optional<ReceptanceConfig> receptance;
+  std::optional<vehicle::VehicleConfig> vehicle;  ///< [vehicle] (docs/vehicle.md)
   std::optional<soil::SoilConfig> soil;  ///< [soil]; its layers also reach the [foundation] plugin (soil::add_host_parameters)
   std::shared_ptr<const Foundation> foundation_model;  ///< made at load time (validates [foundation])
 
@@ -48,6 +50,7 @@ struct Study {
   [[nodiscard]] const track::TrackConfig& require_track() const;
   [[nodiscard]] const ReceptanceConfig& require_receptance() const;
   [[nodiscard]] std::shared_ptr<const Foundation> require_foundation() const;
+  [[nodiscard]] const vehicle::VehicleConfig& require_vehicle() const;
 };
 
 /// Loads and validates a study; `overrides` are "dotted.key=value" strings.
