@@ -32,7 +32,10 @@ BandlimitedRms bandlimited_running_rms(std::span<const std::complex<double>> X, 
   // Grid Δt/2 on m2 points: bin spacing 1/(m2·Δt/2) = 1/(m1·Δt).
   const double w = 2.0 * std::numbers::pi * tau_s / (static_cast<double>(m1) * dt_s);
   const double inv_m2 = 1.0 / static_cast<double>(m2);
-  for (std::size_t k = 0; k < c.size(); ++k) c[k] *= inv_m2 / std::complex<double>(1.0, w * static_cast<double>(k));
+  for (std::size_t k = 0; k < c.size(); ++k) {
+    const double x = w * static_cast<double>(k);  // 1/(1 + ix) = (1 − ix)/(1 + x²)
+    c[k] *= std::complex<double>(1.0, -x) * (inv_m2 / (1.0 + x * x));
+  }
   up.inverse();
   out.rms.resize(n);
   for (std::size_t i = 0; i < n; ++i) out.rms[i] = std::sqrt(std::max(0.0, r[2 * i]));

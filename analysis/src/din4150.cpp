@@ -12,10 +12,15 @@
 
 namespace railvib::analysis {
 
-std::complex<double> kb_weighting_response(double f_hz) {
-  const std::complex<double> s(0.0, f_hz / kKbCornerHz);
-  return s / (1.0 + s);
+namespace {
+// H at x = f/f0: ix/(1 + ix) = (x² + ix)/(1 + x²), without a complex division.
+std::complex<double> kb_response_normalised(double x) {
+  const double d = 1.0 / (1.0 + x * x);
+  return {x * x * d, x * d};
 }
+}  // namespace
+
+std::complex<double> kb_weighting_response(double f_hz) { return kb_response_normalised(f_hz / kKbCornerHz); }
 
 double kb_weighting_magnitude(double f_hz) {
   if (f_hz == 0) return 0;
@@ -39,10 +44,7 @@ std::vector<double> kb_weighted(std::span<const double> v_mm_s, double dt_s) {
   // H(f_k)/M folds FFTW's unscaled round trip into the same pass.
   const double inv_m = 1.0 / static_cast<double>(m);
   const double r = df / kKbCornerHz;
-  for (std::size_t k = 0; k < X.size(); ++k) {
-    const std::complex<double> s(0.0, static_cast<double>(k) * r);
-    X[k] *= s / (1.0 + s) * inv_m;
-  }
+  for (std::size_t k = 0; k < X.size(); ++k) X[k] *= kb_response_normalised(static_cast<double>(k) * r) * inv_m;
   fft.inverse();
   return {buf.begin(), buf.begin() + static_cast<std::ptrdiff_t>(n)};
 }
@@ -64,10 +66,7 @@ KbResult din4150_kb(std::span<const double> v_mm_s, double dt_s, const KbOptions
   auto X = fft.complex_buffer();
   const double r_df = 1.0 / (static_cast<double>(m) * dt_s * kKbCornerHz);
   const double inv_m = 1.0 / static_cast<double>(m);
-  for (std::size_t k = 0; k < X.size(); ++k) {
-    const std::complex<double> s(0.0, static_cast<double>(k) * r_df);
-    X[k] *= s / (1.0 + s) * inv_m;
-  }
+  for (std::size_t k = 0; k < X.size(); ++k) X[k] *= kb_response_normalised(static_cast<double>(k) * r_df) * inv_m;
   auto bl = detail::bandlimited_running_rms(X, m, n, dt_s, options.tau_s);
   KbResult r;
   r.kb = std::move(bl.signal);

@@ -9,10 +9,88 @@
 
 namespace railvib::analysis {
 
-std::mutex& fftw_planner_mutex() {
-  static std::mutex m;
-  return m;
+namespace {
+
+// Plans are made once per (length, direction) and kept in a small LRU cache:
+// FFTW's first plan of a length computes its twiddle tables (tens of ms at
+// 10^6 points); later plans and all executions reuse them. Executing a
+// shared plan on other arrays (fftw_execute_dft_r2c/_c2r, "new-array
+// execute") is thread-safe; the arrays come from fftw_malloc, so their
+// alignment matches the arrays the plan was made on.
+struct Plan {
+  fftw_plan p = nullptr;
+};
+using PlanPtr = std::shared_ptr<Plan>;
+
+struct Global {
+  std::mutex mutex;  // declared first: destroyed after the cache below
+  struct Entry {
+    std::size_t n;
+    bool forward;
+    PlanPtr plan;
+    unsigned long long used;
+  };
+  std::vector<Entry> cache;
+  unsigned long long clock = 0;
+  static constexpr std::size_t kCapacity = 16;
+  ~Global() {
+    std::vector<Entry> drop;
+    drop.swap(cache);  // plan deleters lock the mutex: release outside any lock
+  }
+};
+
+Global& global() {
+  static Global g;
+  return g;
 }
+
+PlanPtr make_plan(std::size_t n, bool forward) {
+  // Called with the planner mutex held. FFTW_ESTIMATE: the plan, hence every
+  // result, is the same from run to run, and the array is not touched.
+  // In place, like the objects' buffers (FFTW manual §4.3.4 layout).
+  double* r = fftw_alloc_real(2 * (n / 2 + 1));
+  fftw_plan p = nullptr;
+  if (r != nullptr) {
+    const int len = static_cast<int>(n);
+    auto* c = reinterpret_cast<fftw_complex*>(r);
+    p = forward ? fftw_plan_dft_r2c_1d(len, r, c, FFTW_ESTIMATE) : fftw_plan_dft_c2r_1d(len, c, r, FFTW_ESTIMATE);
+  }
+  fftw_free(r);
+  if (p == nullptr) throw std::runtime_error("FFTW: cannot plan a real transform of length " + std::to_string(n));
+  return PlanPtr(new Plan{p}, [](Plan* q) {
+    {
+      std::lock_guard<std::mutex> lock(global().mutex);
+      fftw_destroy_plan(q->p);
+    }
+    delete q;
+  });
+}
+
+PlanPtr get_plan(std::size_t n, bool forward) {
+  Global& g = global();
+  PlanPtr evicted;  // destroyed after the lock is released (its deleter locks)
+  std::lock_guard<std::mutex> lock(g.mutex);
+  ++g.clock;
+  for (auto& e : g.cache) {
+    if (e.n == n && e.forward == forward) {
+      e.used = g.clock;
+      return e.plan;
+    }
+  }
+  PlanPtr p = make_plan(n, forward);
+  if (g.cache.size() >= Global::kCapacity) {
+    auto oldest = std::min_element(g.cache.begin(), g.cache.end(),
+                                   [](const Global::Entry& a, const Global::Entry& b) { return a.used < b.used; });
+    evicted = std::move(oldest->plan);
+    g.cache.erase(oldest);
+  }
+  g.cache.push_back({n, forward, p, g.clock});
+  return p;
+}
+
+}  // namespace
+
+std::mutex& fftw_planner_mutex() { return global().mutex; }
 
 std::size_t next_fast_size(std::size_t n) {
   if (n <= 1) return 1;
@@ -25,51 +103,24 @@ std::size_t next_fast_size(std::size_t n) {
   }
 }
 
+// One in-place buffer of 2(n/2+1) doubles, seen as n reals or n/2+1 complex
+// bins: half the memory of separate arrays, which matters at 10^6 points
+// (first-touch page faults cost more than the transform).
 struct RealFft::Impl {
   std::size_t n = 0;
-  double* real = nullptr;
-  fftw_complex* cplx = nullptr;
-  fftw_plan r2c = nullptr;
-  fftw_plan c2r = nullptr;
+  double* buf = nullptr;
+  PlanPtr r2c;  // fetched on first use of each direction
+  PlanPtr c2r;
 
   explicit Impl(std::size_t size) : n(size) {
-    const std::size_t bins = n / 2 + 1;
-    real = fftw_alloc_real(n);
-    cplx = fftw_alloc_complex(bins);
-    if (real == nullptr || cplx == nullptr) {
-      release();
-      throw std::runtime_error("FFTW: cannot allocate buffers for length " + std::to_string(n));
-    }
-    std::fill(real, real + n, 0.0);
-    std::fill(&cplx[0][0], &cplx[0][0] + 2 * bins, 0.0);
-    {
-      // FFTW_ESTIMATE: deterministic plan choice and it leaves the buffers alone.
-      std::lock_guard<std::mutex> lock(fftw_planner_mutex());
-      const int len = static_cast<int>(n);
-      r2c = fftw_plan_dft_r2c_1d(len, real, cplx, FFTW_ESTIMATE);
-      c2r = fftw_plan_dft_c2r_1d(len, cplx, real, FFTW_ESTIMATE);
-    }
-    if (r2c == nullptr || c2r == nullptr) {
-      release();
-      throw std::runtime_error("FFTW: cannot plan a real transform of length " + std::to_string(n));
-    }
+    buf = fftw_alloc_real(2 * (n / 2 + 1));
+    if (buf == nullptr) throw std::runtime_error("FFTW: cannot allocate a buffer for length " + std::to_string(n));
   }
-  ~Impl() { release(); }
+  ~Impl() { fftw_free(buf); }
   Impl(const Impl&) = delete;
   Impl& operator=(const Impl&) = delete;
 
-  void release() noexcept {
-    {
-      std::lock_guard<std::mutex> lock(fftw_planner_mutex());
-      if (r2c != nullptr) fftw_destroy_plan(r2c);
-      if (c2r != nullptr) fftw_destroy_plan(c2r);
-    }
-    r2c = c2r = nullptr;
-    fftw_free(real);
-    fftw_free(cplx);
-    real = nullptr;
-    cplx = nullptr;
-  }
+  [[nodiscard]] fftw_complex* cplx() const noexcept { return reinterpret_cast<fftw_complex*>(buf); }
 };
 
 RealFft::RealFft(std::size_t n) {
@@ -86,14 +137,20 @@ RealFft& RealFft::operator=(RealFft&&) noexcept = default;
 std::size_t RealFft::size() const noexcept { return impl_->n; }
 std::size_t RealFft::bins() const noexcept { return impl_->n / 2 + 1; }
 
-std::span<double> RealFft::real_buffer() noexcept { return {impl_->real, impl_->n}; }
+std::span<double> RealFft::real_buffer() noexcept { return {impl_->buf, impl_->n}; }
 std::span<std::complex<double>> RealFft::complex_buffer() noexcept {
   // fftw_complex is double[2], layout-compatible with std::complex<double> (FFTW manual §4.1.1).
-  return {reinterpret_cast<std::complex<double>*>(impl_->cplx), bins()};
+  return {reinterpret_cast<std::complex<double>*>(impl_->buf), bins()};
 }
 
-void RealFft::forward() { fftw_execute(impl_->r2c); }
-void RealFft::inverse() { fftw_execute(impl_->c2r); }
+void RealFft::forward() {
+  if (!impl_->r2c) impl_->r2c = get_plan(impl_->n, true);
+  fftw_execute_dft_r2c(impl_->r2c->p, impl_->buf, impl_->cplx());
+}
+void RealFft::inverse() {
+  if (!impl_->c2r) impl_->c2r = get_plan(impl_->n, false);
+  fftw_execute_dft_c2r(impl_->c2r->p, impl_->cplx(), impl_->buf);
+}
 
 void RealFft::forward(std::span<const double> x, std::span<std::complex<double>> X) {
   if (x.size() > size()) throw std::invalid_argument("RealFft::forward: input longer than the transform length");

@@ -17,13 +17,17 @@
 //    time-harmonic convention of DESIGN §3: a spectrum times a transfer
 //    function H(ω) transforms back to the response.
 //
-// Threads: FFTW's planner is not thread-safe. Every plan is made and
-// destroyed under one process-wide mutex (fftw_planner_mutex(), to be shared
-// by any other code calling the FFTW planner), with FFTW_ESTIMATE so that the
-// plan, hence every result, is the same from run to run. Executing is
-// thread-safe across objects, but a RealFft object owns its aligned work
-// buffers, so one object must be used by one thread at a time: make one per
-// thread (cheap) or guard it.
+// Plans and threads: FFTW's planner is not thread-safe. Every plan is made
+// and destroyed under one process-wide mutex (fftw_planner_mutex(), to be
+// shared by any other code calling the FFTW planner), with FFTW_ESTIMATE so
+// that the plan, hence every result, is the same from run to run. Plans are
+// made once per length and direction (on first use) and shared through a
+// small cache: FFTW's first plan of a length computes its twiddle tables,
+// tens of ms at 10^6 points, and later objects of that length reuse them.
+// Execution uses FFTW's new-array interface on each object's own aligned
+// buffers, which is thread-safe; so a RealFft object must be used by one
+// thread at a time (make one per thread, it is cheap), while any number of
+// objects may run at once.
 #include <complex>
 #include <cstddef>
 #include <memory>
@@ -40,12 +44,13 @@ namespace railvib::analysis {
 /// for FFTW); use it to choose a zero-padded transform length.
 [[nodiscard]] std::size_t next_fast_size(std::size_t n);
 
-/// Plans of one real length n (r2c and c2r), made once, executed many times
-/// on the object's own aligned buffers. Move-only.
+/// Real transforms of one length n (r2c and c2r) on the object's own aligned
+/// buffers; the plans come from the shared cache. Move-only.
 class RealFft {
  public:
-  /// Plans both directions for real length n ≥ 1. Throws std::invalid_argument
-  /// for n = 0 and std::runtime_error if FFTW cannot plan.
+  /// Buffers for real length n ≥ 1 (plans are fetched on first use). Throws
+  /// std::invalid_argument for n = 0, std::runtime_error if FFTW cannot
+  /// allocate or plan.
   explicit RealFft(std::size_t n);
   ~RealFft();
   RealFft(RealFft&&) noexcept;
@@ -58,9 +63,11 @@ class RealFft {
   /// Number of complex bins, N/2 + 1.
   [[nodiscard]] std::size_t bins() const noexcept;
 
-  /// Work buffers (aligned for SIMD): fill real_buffer(), call forward(),
-  /// read complex_buffer(); or fill complex_buffer(), call inverse(), read
-  /// real_buffer(). inverse() overwrites complex_buffer() (FFTW c2r does).
+  /// The work buffer (aligned for SIMD; contents unspecified until written),
+  /// one memory seen two ways since the transforms run in place: fill
+  /// real_buffer(), call forward(), read complex_buffer(); or fill
+  /// complex_buffer(), call inverse(), read real_buffer(). Each call
+  /// overwrites the other view.
   [[nodiscard]] std::span<double> real_buffer() noexcept;
   [[nodiscard]] std::span<std::complex<double>> complex_buffer() noexcept;
   void forward();
