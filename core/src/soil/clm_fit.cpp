@@ -15,7 +15,7 @@ namespace railvib::soil {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-constexpr double kWeights[3] = {1.0, 0.7, 0.5};
+constexpr double kWeights[3] = {1.0, 0.25, 0.1};
 // Parameter scales: the solver works on p / scale (order one).
 constexpr double kScale[5] = {500.0, 50e6, 400e3, 50e6, 100e3};
 

@@ -11,7 +11,9 @@
 // Target: F_0, F_1, F_2 of the soil (or a CSV of F_0, F_1) at log-spaced
 // frequencies in the band. Residuals: the complex logarithm ln(F_clm/F_target)
 // (real part = level error in nepers, imaginary part = phase error),
-// weighted 1, 0.7, 0.5 for n = 0, 1, 2.
+// weighted 1, 0.25, 0.1 for n = 0, 1, 2 (the track load spreads over a few
+// sleepers but the direct term dominates the receptance; these weights give
+// the smallest receptance error on the Mévergnies case, docs/soil.md).
 // Solver: Levenberg–Marquardt on scaled parameters, from a few starts, with
 // the passivity bounds d_c ≥ −d_f/4 and k_c ≥ −k_f/4 (foundations/clm/clm.cpp)
 // enforced by projection. An unconstrained fit is run as well; when it is
