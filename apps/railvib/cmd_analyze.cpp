@@ -1,11 +1,492 @@
-// Placeholder until the analyze command lands.
+// railvib analyze CSV --column NAME -o DIR: spectrum, one-third-octave bands,
+// DIN 4150-2 KB_F, PPV and levels of a time series (DESIGN §6); with several
+// series, a configuration comparison or an attenuation fit against distance.
+// Options and outputs: docs/analysis.md.
+#include <algorithm>
+#include <cmath>
+#include <fstream>
 #include <iostream>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+
+#include <railvib/analysis/attenuation.hpp>
+#include <railvib/analysis/comparison.hpp>
+#include <railvib/analysis/din4150.hpp>
+#include <railvib/analysis/metrics.hpp>
+#include <railvib/analysis/plots.hpp>
+#include <railvib/analysis/spectrum.hpp>
+#include <railvib/analysis/third_octave.hpp>
+#include <railvib/analysis/time_series.hpp>
+#include <railvib/core/error.hpp>
+#include <railvib/io/csv.hpp>
+#include <railvib/io/gnuplot.hpp>
+#include <railvib/io/output_dir.hpp>
 
 #include "cli.hpp"
 
 namespace railvib::cli {
-int run_analyze(int, char**) {
-  std::cerr << "railvib analyze: not available in this build yet\n";
-  return 1;
+
+namespace {
+
+namespace an = railvib::analysis;
+
+struct Args {
+  std::filesystem::path csv;
+  std::filesystem::path output;
+  std::string column;
+  std::string columns;
+  std::string time_column = "time_s";
+  std::string unit = "m/s";
+  std::string window = "rectangular";
+  std::size_t nfft = 0;
+  bool detrend = false;
+  double band_min = 1.0;
+  double band_max = 250.0;
+  std::string bands = "spectrum";
+  double reference = 0;
+  double rms_tau = 1.0;
+  double kb_cycle = an::kKbCycle_s;
+  double kb_threshold = an::kKbThreshold;
+  double welch_segment = 4.0;
+  double welch_overlap = 0.5;
+  std::vector<std::string> compare;
+  std::string base;
+  std::string relative = "peak";
+  std::string peak = "abs";
+  std::string distances;
+  std::string bornitz_n = "0.5";
+  bool plot = true;
+};
+
+std::vector<std::string> split_list(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream ss(s);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    const auto b = item.find_first_not_of(' ');
+    const auto e = item.find_last_not_of(' ');
+    if (b != std::string::npos) out.push_back(item.substr(b, e - b + 1));
+  }
+  return out;
 }
+
+double parse_double(const std::string& s, const std::string& option) {
+  std::size_t used = 0;
+  double v = 0;
+  try {
+    v = std::stod(s, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != s.size() || s.empty()) throw po::error("--" + option + ": not a number: '" + s + "'");
+  return v;
+}
+
+// Library functions report domain problems as std::invalid_argument; for the
+// user they are errors in this file's column.
+template <class F>
+auto in_column(const an::TimeSeries& s, F&& f) -> decltype(f()) {
+  try {
+    return f();
+  } catch (const std::invalid_argument& e) {
+    throw InputError({s.file.string(), 0, 0}, s.name, e.what());
+  }
+}
+
+struct Unit {
+  bool velocity = false;
+  double to_mm_s = 1;       // factor to mm/s for KB
+  double reference = 1;     // default level reference in the column's units
+  std::string level_label;  // "dB re 1e-09 m/s"
+};
+
+Unit unit_of(const Args& a) {
+  Unit u;
+  if (a.unit == "m/s") {
+    u = {true, 1e3, an::kVelocityReference_m_s, ""};
+  } else if (a.unit == "mm/s") {
+    u = {true, 1.0, an::kVelocityReference_m_s * 1e3, ""};
+  } else {
+    u = {false, 1.0, 1.0, ""};
+  }
+  if (a.reference != 0) {
+    if (!(a.reference > 0)) throw po::error("--reference must be > 0");
+    u.reference = a.reference;
+  }
+  u.level_label = "dB re " + io::format_number(u.reference) + " " + a.unit;
+  return u;
+}
+
+void plot(io::OutputDir& out, const std::string& name, const std::string& script) {
+  {
+    std::ofstream gp(out.file(name + ".gp"));
+    gp << script;
+    if (!gp) throw std::runtime_error("cannot write " + name + ".gp");
+  }
+  std::string why;
+  if (!io::run_gnuplot(out.file(name + ".gp"), out.staging(), why)) {
+    std::cerr << "railvib analyze: warning: " << name << ".png not made: " << why << "\n";
+  } else {
+    (void)out.file(name + ".png");
+  }
+}
+
+// The single-series analysis of DESIGN §6.
+void analyse_one(const an::TimeSeries& s, const Args& a, const Unit& u, io::OutputDir& out) {
+  const double dt = s.dt_s;
+  an::SpectrumOptions so;
+  so.window = an::parse_window(a.window);
+  so.n_fft = a.nfft;
+  so.remove_mean = a.detrend;
+  const auto bands = in_column(s, [&] { return an::third_octave_bands(a.band_min, a.band_max); });
+  const an::Spectrum sp = in_column(s, [&] { return an::spectrum(s.values, dt, so); });
+  const an::BandLevels bl = in_column(s, [&] {
+    if (a.bands == "filter-bank") return an::third_octave_filter_bank(s.values, dt, bands, u.reference);
+    return an::third_octave_from_spectrum(sp, bands, u.reference);
+  });
+
+  {
+    io::CsvWriter csv(out.file("spectrum.csv"), {"frequency_hz", "amplitude", "fourier_abs_unit_s"});
+    for (std::size_t k = 0; k < sp.bins(); ++k) {
+      const double row[3] = {sp.frequency_hz(k), sp.amplitude[k], sp.fourier_abs[k]};
+      csv.row(row, 3);
+    }
+    csv.close();
+  }
+  {
+    io::CsvWriter csv(out.file("third_octave.csv"), {"centre_hz", "rms", "level_db", "lower_hz", "upper_hz", "nominal_hz"});
+    for (std::size_t b = 0; b < bl.bands.size(); ++b) {
+      const auto& band = bl.bands[b];
+      const double row[6] = {band.centre_hz, bl.rms[b], bl.level_db[b], band.lower_hz, band.upper_hz, band.nominal_hz};
+      csv.row(row, 6);
+    }
+    csv.close();
+  }
+  {
+    an::WelchOptions wo;
+    const auto seg = static_cast<std::size_t>(std::llround(a.welch_segment / dt));
+    wo.segment = std::clamp<std::size_t>(seg, 2, s.values.size());
+    wo.overlap = a.welch_overlap;
+    const an::Psd psd = in_column(s, [&] { return an::welch_psd(s.values, dt, wo); });
+    io::CsvWriter csv(out.file("psd.csv"), {"frequency_hz", "psd_unit2_per_hz"});
+    for (std::size_t k = 0; k < psd.psd.size(); ++k) {
+      const double row[2] = {psd.frequency_hz(k), psd.psd[k]};
+      csv.row(row, 2);
+    }
+    csv.close();
+  }
+
+  std::vector<std::pair<std::string, double>> metrics;
+  const double peak = an::peak_abs(s.values);
+  const double r = an::rms(s.values);
+  const auto run = in_column(s, [&] { return an::running_rms(s.values, dt, a.rms_tau); });
+  const double run_max = *std::max_element(run.begin(), run.end());
+  std::size_t k_peak = 1;
+  for (std::size_t k = 1; k < sp.bins(); ++k) {
+    if (sp.amplitude[k] > sp.amplitude[k_peak]) k_peak = k;
+  }
+  metrics.emplace_back(u.velocity ? "ppv" : "peak", peak);
+  if (u.velocity) metrics.emplace_back("peak", peak);
+  metrics.emplace_back("rms", r);
+  metrics.emplace_back("level_db", an::level_db(r, u.reference));
+  metrics.emplace_back("max_running_rms", run_max);
+  metrics.emplace_back("max_running_level_db", an::level_db(run_max, u.reference));
+  metrics.emplace_back("running_rms_tau_s", a.rms_tau);
+  if (u.velocity) {
+    const double to_m_s = 1e-3 * u.to_mm_s;
+    metrics.emplace_back("vdb", an::velocity_level_vdb(r * to_m_s));
+    metrics.emplace_back("max_running_vdb", an::velocity_level_vdb(run_max * to_m_s));
+  }
+  metrics.emplace_back("peak_frequency_hz", sp.frequency_hz(k_peak));
+  metrics.emplace_back("samples", static_cast<double>(s.values.size()));
+  metrics.emplace_back("dt_s", dt);
+  metrics.emplace_back("duration_s", s.duration_s());
+
+  an::KbResult kb;
+  if (u.velocity) {
+    std::vector<double> v_mm_s(s.values);
+    for (double& v : v_mm_s) v *= u.to_mm_s;
+    an::KbOptions ko;
+    ko.cycle_s = a.kb_cycle;
+    ko.threshold = a.kb_threshold;
+    kb = in_column(s, [&] { return an::din4150_kb(v_mm_s, dt, ko); });
+    io::CsvWriter csv(out.file("kb.csv"), {"time_s", "kb_f"});
+    for (std::size_t i = 0; i < kb.kb_f.size(); ++i) {
+      const double row[2] = {s.t0_s + static_cast<double>(i) * dt, kb.kb_f[i]};
+      csv.row(row, 2);
+    }
+    csv.close();
+    io::CsvWriter cyc(out.file("kb_cycles.csv"), {"cycle", "start_s", "kb_fti"});
+    for (std::size_t i = 0; i < kb.kb_fti.size(); ++i) {
+      const double row[3] = {static_cast<double>(i), s.t0_s + static_cast<double>(i) * a.kb_cycle, kb.kb_fti[i]};
+      cyc.row(row, 3);
+    }
+    cyc.close();
+    metrics.emplace_back("kb_fmax", kb.kb_fmax);
+    metrics.emplace_back("kb_fmax_time_s", s.t0_s + kb.kb_fmax_time_s);
+    metrics.emplace_back("kb_ftm", kb.kb_ftm);
+    metrics.emplace_back("kb_cycles", static_cast<double>(kb.kb_fti.size()));
+  }
+  {
+    io::CsvWriter csv(out.file("metrics.csv"), {"metric", "value"});
+    for (const auto& [name, value] : metrics) csv.row(name, {value});
+    csv.close();
+  }
+
+  if (a.plot) {
+    const std::string what = s.name + " (" + s.file.filename().string() + ")";
+    plot(out, "spectrum", an::plots::spectrum_script("spectrum.csv", "spectrum.png", "Amplitude spectrum of " + what,
+                                                     a.unit, bands.back().upper_hz));
+    plot(out, "third_octave",
+         an::plots::third_octave_script("third_octave.csv", "third_octave.png",
+                                        "One-third-octave bands of " + what + (a.bands == "filter-bank" ? " (filter bank)" : ""),
+                                        u.level_label));
+    if (u.velocity) {
+      plot(out, "kb", an::plots::kb_script("kb.csv", "kb.png", "DIN 4150-2 weighted severity of " + what, kb.kb_fmax,
+                                           s.t0_s + kb.kb_fmax_time_s));
+    }
+  }
+  std::cout << s.name << ": " << s.values.size() << " samples, dt = " << dt << " s; " << (u.velocity ? "PPV" : "peak")
+            << " = " << peak << " " << a.unit;
+  if (u.velocity) std::cout << ", KB_Fmax = " << kb.kb_fmax << ", KB_FTm = " << kb.kb_ftm;
+  std::cout << "\n";
+}
+
+void compare(const std::vector<an::TimeSeries>& all, const Args& a, io::OutputDir& out) {
+  std::vector<std::vector<double>> values;
+  std::vector<std::string> names;
+  std::map<std::string, int> seen;
+  for (const auto& s : all) ++seen[s.name];
+  for (const auto& s : all) {
+    values.push_back(s.values);
+    names.push_back(seen[s.name] > 1 ? s.file.stem().string() + ":" + s.name : s.name);
+  }
+  an::ComparisonOptions co;
+  co.peak = an::parse_peak_kind(a.peak);
+  co.relative = an::parse_relative_to(a.relative);
+  co.spectrum.window = an::parse_window(a.window);
+  co.spectrum.remove_mean = a.detrend;
+  if (!a.base.empty()) {
+    auto it = std::find(names.begin(), names.end(), a.base);
+    if (it == names.end()) {
+      std::string list;
+      for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+      throw po::error("--base '" + a.base + "' is none of the compared series (" + list + ")");
+    }
+    co.base = static_cast<std::size_t>(it - names.begin());
+  }
+  const an::TimeSeries& first = all.front();
+  const auto c = in_column(first, [&] { return an::compare_series(values, names, first.dt_s, co); });
+
+  const std::size_t k = names.size();
+  std::vector<std::string> header{"time_s"};
+  for (const auto& n : names) header.push_back(n);
+  for (const auto& n : names) header.push_back("rel_" + n);
+  io::CsvWriter csv(out.file("comparison.csv"), header);
+  std::vector<double> row(2 * k + 1);
+  for (std::size_t i = 0; i < values[0].size(); ++i) {
+    row[0] = first.t0_s + static_cast<double>(i) * first.dt_s;
+    for (std::size_t j = 0; j < k; ++j) {
+      row[1 + j] = values[j][i];
+      row[1 + k + j] = c.series[j].relative[i];
+    }
+    csv.row(row);
+  }
+  csv.close();
+  io::CsvWriter peaks(out.file("comparison_peaks.csv"),
+                      {"series", "peak", "peak_time_s", "peak_relative", "at_base_peak_relative"});
+  for (const auto& s : c.series) {
+    peaks.row(s.name, {s.peak, first.t0_s + s.peak_time_s, s.peak_relative, s.at_base_peak_relative});
+  }
+  peaks.close();
+  std::vector<std::string> sh{"frequency_hz"};
+  for (const auto& n : names) sh.push_back("amplitude_" + n);
+  io::CsvWriter spc(out.file("comparison_spectra.csv"), sh);
+  std::vector<double> srow(k + 1);
+  for (std::size_t b = 0; b < c.series[0].spectrum.bins(); ++b) {
+    srow[0] = c.series[0].spectrum.frequency_hz(b);
+    for (std::size_t j = 0; j < k; ++j) srow[1 + j] = c.series[j].spectrum.amplitude[b];
+    spc.row(srow);
+  }
+  spc.close();
+  if (a.plot) {
+    plot(out, "comparison",
+         an::plots::comparison_script("comparison.csv", "comparison.png", "Comparison with " + names[c.base], names, c.base,
+                                      a.unit));
+    plot(out, "comparison_spectra",
+         an::plots::comparison_spectra_script("comparison_spectra.csv", "comparison_spectra.png",
+                                              "Amplitude spectra", names, a.unit, a.band_max));
+  }
+  for (const auto& s : c.series) {
+    std::cout << "compare " << s.name << " vs " << names[c.base] << ": peak " << s.peak << " " << a.unit << " ("
+              << 100 * s.peak_relative << " %)\n";
+  }
+}
+
+void attenuation(const std::vector<an::TimeSeries>& all, const std::vector<double>& d, const Args& a, const Unit& u,
+                 io::OutputDir& out) {
+  if (!u.velocity) throw po::error("--distances fits PPV and KB_Fmax: needs a velocity --unit (m/s or mm/s)");
+  if (d.size() != all.size()) {
+    throw po::error("--distances gives " + std::to_string(d.size()) + " distances for " + std::to_string(all.size()) +
+                    " columns");
+  }
+  std::vector<double> ppv, kbf;
+  for (const auto& s : all) {
+    std::vector<double> v(s.values);
+    for (double& x : v) x *= u.to_mm_s;
+    ppv.push_back(an::ppv(v));
+    kbf.push_back(in_column(s, [&] { return an::din4150_kb(v, s.dt_s).kb_fmax; }));
+  }
+  an::BornitzOptions bo;
+  if (a.bornitz_n != "free") bo.fixed_n = parse_double(a.bornitz_n, "bornitz-n");
+  const an::TimeSeries& first = all.front();
+  io::CsvWriter pts(out.file("attenuation.csv"), {"distance_m", "ppv_mm_s", "kb_fmax"});
+  for (std::size_t i = 0; i < d.size(); ++i) {
+    const double row[3] = {d[i], ppv[i], kbf[i]};
+    pts.row(row, 3);
+  }
+  pts.close();
+  io::CsvWriter fits(out.file("attenuation_fits.csv"), {"fit", "A", "se_A", "n", "se_n", "alpha_1_per_m",
+                                                        "se_alpha_1_per_m", "d0_m"});
+  std::vector<an::plots::AttenuationSeries> ps;
+  const std::pair<const char*, const std::vector<double>*> metrics[] = {{"ppv", &ppv}, {"kb_fmax", &kbf}};
+  int column = 2;
+  for (const auto& [name, y] : metrics) {
+    an::plots::AttenuationSeries p;
+    p.label = std::string(name) == "ppv" ? "PPV [mm/s]" : "KB_Fmax [-]";
+    p.column = column++;
+    p.power_law = in_column(first, [&] { return an::fit_power_law(d, *y); });
+    fits.row(std::string(name) + "_power_law", {p.power_law.A, p.power_law.se_A, p.power_law.n, p.power_law.se_n, 0, 0, 1});
+    std::cout << name << " ~ " << p.power_law.A << " d^-" << p.power_law.n << " (se " << p.power_law.se_n << ")\n";
+    if (d.size() > (bo.fixed_n ? 2u : 3u)) {
+      try {
+        p.bornitz = an::fit_bornitz(d, *y, bo);
+        p.has_bornitz = true;
+        const auto& b = p.bornitz;
+        fits.row(std::string(name) + "_bornitz", {b.A, b.se_A, b.n, b.se_n, b.alpha_per_m, b.se_alpha_per_m, b.d0_m});
+      } catch (const NumericalError& e) {
+        std::cerr << "railvib analyze: warning: " << name << ": " << e.what() << "\n";
+      }
+    }
+    ps.push_back(p);
+  }
+  fits.close();
+  if (a.plot) {
+    const auto [dmin, dmax] = std::minmax_element(d.begin(), d.end());
+    double ymin = ppv[0], ymax = ppv[0];
+    for (const auto* y : {&ppv, &kbf}) {
+      ymin = std::min(ymin, *std::min_element(y->begin(), y->end()));
+      ymax = std::max(ymax, *std::max_element(y->begin(), y->end()));
+    }
+    plot(out, "attenuation", an::plots::attenuation_script("attenuation.csv", "attenuation.png",
+                                                           "Attenuation with distance from the track: " + first.file.filename().string(),
+                                                           ps, *dmin, *dmax, ymin, ymax));
+  }
+}
+
+}  // namespace
+
+int run_analyze(int argc, char** argv) {
+  po::options_description options("options");
+  po::positional_options_description positional;
+  Args a;
+  options.add_options()
+    ("csv", po::value<std::filesystem::path>(&a.csv)->required(), "input CSV: a uniform time column and value columns")
+    ("output,o", po::value<std::filesystem::path>(&a.output)->default_value("analyze-out"),
+     "output folder; written only when the command succeeds")
+    ("column,c", po::value<std::string>(&a.column), "column to analyse (default: the first of --columns)")
+    ("columns", po::value<std::string>(&a.columns), "several columns, comma-separated: compared (or fitted with --distances)")
+    ("time-column", po::value<std::string>(&a.time_column)->default_value("time_s"), "name of the time column [s]")
+    ("unit", po::value<std::string>(&a.unit)->default_value("m/s"),
+     "units of the values: m/s, mm/s (velocity: KB_F, PPV, VdB) or any other label (e.g. N: spectra and levels only)")
+    ("window", po::value<std::string>(&a.window)->default_value("rectangular"), "spectral window: rectangular or hann")
+    ("nfft", po::value<std::size_t>(&a.nfft)->default_value(0), "zero-pad the spectrum to this many points (0: none)")
+    ("detrend", po::bool_switch(&a.detrend), "remove the mean before the spectrum")
+    ("band-min", po::value<double>(&a.band_min)->default_value(1.0), "lowest one-third-octave band, nominal [Hz]")
+    ("band-max", po::value<double>(&a.band_max)->default_value(250.0), "highest one-third-octave band, nominal [Hz]")
+    ("bands", po::value<std::string>(&a.bands)->default_value("spectrum"), "band RMS from the 'spectrum' or a 'filter-bank'")
+    ("reference", po::value<double>(&a.reference)->default_value(0),
+     "level reference in the column's units (0: 1e-9 m/s for velocity, 1 otherwise)")
+    ("rms-tau", po::value<double>(&a.rms_tau)->default_value(1.0), "time constant of the running RMS metric [s]")
+    ("kb-cycle", po::value<double>(&a.kb_cycle)->default_value(an::kKbCycle_s), "DIN 4150-2 cycle for KB_FTi [s]")
+    ("kb-threshold", po::value<double>(&a.kb_threshold)->default_value(an::kKbThreshold), "KB_FTi at or below this count as 0")
+    ("welch-segment", po::value<double>(&a.welch_segment)->default_value(4.0), "Welch PSD segment length [s] (clipped to the record)")
+    ("welch-overlap", po::value<double>(&a.welch_overlap)->default_value(0.5), "Welch segment overlap fraction [0, 1)")
+    ("compare", po::value<std::vector<std::string>>(&a.compare)->composing(),
+     "add FILE or FILE:COLUMN to the comparison (same time grid; COLUMN defaults to --column); repeatable")
+    ("base", po::value<std::string>(&a.base), "base series of the comparison (default: the first)")
+    ("relative", po::value<std::string>(&a.relative)->default_value("peak"),
+     "relative difference over the base's 'peak' or its 'instantaneous' value")
+    ("peak", po::value<std::string>(&a.peak)->default_value("abs"), "peak of a series: abs (max |x|), max or min")
+    ("distances", po::value<std::string>(&a.distances),
+     "with --columns: distance of each column's receiver [m]; fits PPV and KB_Fmax against distance")
+    ("bornitz-n", po::value<std::string>(&a.bornitz_n)->default_value("0.5"),
+     "geometric exponent of the Bornitz fit, or 'free' to fit it")
+    ("no-plot", po::bool_switch()->notifier([&](bool v) { a.plot = !v; }), "skip the PNG plots");
+  positional.add("csv", 1);
+  if (!parse(argc, argv, "railvib analyze CSV --column NAME [-o DIR] [options]",
+             "Signal metrics of a time series: single-sided amplitude spectrum (spectrum.csv),\n"
+             "Welch PSD (psd.csv), one-third-octave bands IEC 61260-1 (third_octave.csv), DIN 4150-2\n"
+             "KB_F(t) (kb.csv, kb_cycles.csv; from the velocity in mm/s), PPV, RMS, levels, KB_Fmax,\n"
+             "KB_FTm (metrics.csv), PNG plots. Several series (--columns, --compare): comparison\n"
+             "against --base (comparison*.csv). --columns with --distances: PPV and KB_Fmax against\n"
+             "distance with power-law and Bornitz fits (attenuation*.csv). See docs/analysis.md.",
+             options, positional)) {
+    return 0;
+  }
+  if (a.column.empty() && a.columns.empty()) throw po::error("give --column NAME (or --columns a,b,...)");
+  if (a.bands != "spectrum" && a.bands != "filter-bank") throw po::error("--bands must be spectrum or filter-bank");
+  try {
+    (void)an::parse_window(a.window);
+    (void)an::parse_peak_kind(a.peak);
+    (void)an::parse_relative_to(a.relative);
+  } catch (const std::invalid_argument& e) {
+    throw po::error(e.what());
+  }
+  const Unit u = unit_of(a);
+
+  std::vector<std::string> cols = split_list(a.columns);
+  if (a.column.empty()) a.column = cols.front();
+  if (std::find(cols.begin(), cols.end(), a.column) == cols.end()) cols.insert(cols.begin(), a.column);
+  std::vector<an::TimeSeries> series = an::read_time_series(a.csv, cols, a.time_column);
+  for (const auto& spec : a.compare) {
+    std::filesystem::path file = spec;
+    std::string col = a.column;
+    const auto colon = spec.rfind(':');
+    if (colon != std::string::npos && !std::filesystem::exists(spec)) {
+      file = spec.substr(0, colon);
+      col = spec.substr(colon + 1);
+    }
+    auto more = an::read_time_series(file, col, a.time_column);
+    const auto& ref = series.front();
+    if (more.values.size() != ref.values.size() || std::abs(more.dt_s - ref.dt_s) > 1e-9 * ref.dt_s ||
+        std::abs(more.t0_s - ref.t0_s) > 1e-6 * ref.dt_s) {
+      throw InputError({file.string(), 0, 0}, col,
+                       "time grid differs from " + ref.file.string() + " (" + std::to_string(more.values.size()) +
+                           " samples, dt " + io::format_number(more.dt_s) + " s vs " +
+                           std::to_string(ref.values.size()) + ", " + io::format_number(ref.dt_s) + " s)");
+    }
+    series.push_back(std::move(more));
+  }
+
+  io::OutputDir out(a.output);
+  const auto primary = std::find_if(series.begin(), series.end(), [&](const an::TimeSeries& s) { return s.name == a.column; });
+  analyse_one(*primary, a, u, out);
+  if (!a.distances.empty()) {
+    std::vector<double> d;
+    for (const auto& s : split_list(a.distances)) d.push_back(parse_double(s, "distances"));
+    std::vector<an::TimeSeries> receivers;
+    for (const auto& c : split_list(a.columns)) {
+      receivers.push_back(*std::find_if(series.begin(), series.end(), [&](const an::TimeSeries& s) { return s.name == c; }));
+    }
+    attenuation(receivers, d, a, u, out);
+  } else if (series.size() > 1) {
+    compare(series, a, out);
+  }
+  out.commit();
+  std::cout << "analyze -> " << out.target().string() << "\n";
+  return 0;
+}
+
 }  // namespace railvib::cli
