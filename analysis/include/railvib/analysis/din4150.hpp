@@ -7,7 +7,8 @@
 //  1. KB weighting, a first-order high-pass
 //       H(f) = (i f/f₀)/(1 + i f/f₀),  |H(f)| = 1/√(1 + (f₀/f)²),  f₀ = 5.6 Hz.
 //     Applied exactly in the frequency domain: the record, zero-padded by at
-//     least max(2 s, 4096 samples), is transformed by FFTW, multiplied by
+//     least max(2 s, 4096 samples) (7 s in din4150_kb, which adds the running
+//     mean's 40τ), is transformed by FFTW, multiplied by
 //     H(f_k) at every bin (magnitude and phase of the analogue filter,
 //     e^{+iωt} convention) and transformed back. This is the analogue
 //     filter's output for the band-limited signal through the samples, exact
