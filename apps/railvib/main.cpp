@@ -15,6 +15,7 @@ int run_vehicle(int argc, char** argv);
 int run_analyze(int argc, char** argv);
 int run_soil(int argc, char** argv);
 int run_freefield(int argc, char** argv);
+int run_simulate(int argc, char** argv);
 }  // namespace railvib::cli
 
 namespace {
@@ -25,6 +26,7 @@ constexpr Command kCommands[] = {
     {"plugins", "list the loadable plugins (kind name version path)", railvib::cli::run_plugins},
     {"receptance", "track receptance (direct and cross) from a study", railvib::cli::run_receptance},
     {"vehicle", "vehicle on rigid track: static wheel loads and modes", railvib::cli::run_vehicle},
+    {"simulate", "coupled vehicle/track run: ground and contact forces", railvib::cli::run_simulate},
     {"soil", "layered-soil Green's functions on the study's grid", railvib::cli::run_soil},
     {"freefield", "free-field ground velocity from per-sleeper ground forces", railvib::cli::run_freefield},
     {"analyze", "signal metrics of a CSV time series (spectrum, bands, KB_F, PPV)", railvib::cli::run_analyze},

@@ -19,7 +19,9 @@
 // rebuilt only when they slow down (more than `refresh_after` iterations) or
 // when the step size changes. For the linear track with a few Hertz
 // contacts this means one factorisation for the whole run.
+#include <algorithm>
 #include <cmath>
+#include <vector>
 #include <sstream>
 #include <string>
 
@@ -35,7 +37,7 @@ struct NewmarkParameters {
   double gamma = 0.5;
   double alpha = 0.0;               ///< HHT-α (≤ 0); 0: plain Newmark
   double tolerance = 1e-10;         ///< on ‖Δq̈‖ relative to ‖q̈‖
-  double abs_tolerance = 1e-12;     ///< on ‖Δq̈‖ [units of q̈]
+  double abs_tolerance = 1e-8;      ///< on ‖Δq̈‖ [units of q̈, m/s²]: 1 nano-g
   int max_iterations = 25;
   int refresh_after = 4;            ///< rebuild S when a step needs more iterations
 };
@@ -72,7 +74,10 @@ class NewmarkFamily : public Integrator {
   }
 
   bool step(DynamicSystem& system, IntegratorState& s, double t_end, std::string& why) override {
-    const double h = std::min(dt_, t_end - s.t);
+    // A last step within round-off of dt is taken as dt: the iteration matrix
+    // then stays valid (sums of steps drift by ulps from the output times).
+    double h = std::min(dt_, t_end - s.t);
+    if (std::abs(h - dt_) <= 1e-9 * dt_) h = dt_;
     if (!(h > 0)) {
       why = "no time left to step (t_end <= t)";
       return false;
@@ -91,6 +96,7 @@ class NewmarkFamily : public Integrator {
     for (int attempt = 0; attempt < 2; ++attempt) {
       if (factorized_h_ != h) refresh(system, t1, q_pred_ + h * h * beta * a, v_pred_ + h * gamma * a, a, h);
       int it = 0;
+      double first_step = 0, previous_step = 0;
       for (; it < p_.max_iterations; ++it) {
         s.q = q_pred_ + h * h * beta * a;
         s.qd = v_pred_ + h * gamma * a;
@@ -107,7 +113,14 @@ class NewmarkFamily : public Integrator {
         }
         delta_ = lu_.solve(r_);
         a -= delta_;
-        if (delta_.norm() <= p_.tolerance * a.norm() + p_.abs_tolerance) break;
+
+        const double step_norm = delta_.norm();
+        if (step_norm <= p_.tolerance * a.norm() + p_.abs_tolerance) break;
+        // Round-off floor: the increments stopped shrinking far below the
+        // first one (the residual is as exact as double precision allows).
+        if (it == 0) first_step = step_norm;
+        else if (step_norm > 0.5 * previous_step && step_norm <= 1e-6 * first_step) break;
+        previous_step = step_norm;
       }
       if (it < p_.max_iterations) {
         if (it > p_.refresh_after) factorized_h_ = -1;  // converge faster next step
@@ -136,8 +149,10 @@ class NewmarkFamily : public Integrator {
     iteration_ = (1.0 + alpha) * (dqdd_ + (p_.gamma * h) * dqd_ + (p_.beta * h * h) * dq_);
     if (alpha != 0.0) iteration_ -= alpha * (m_old_.size() ? m_old_ : dqdd_);
     iteration_.makeCompressed();
-    if (!analysed_) {
+    if (!analysed_ || !same_pattern(iteration_, pattern_outer_, pattern_inner_)) {
       lu_.analyzePattern(iteration_);
+      pattern_outer_.assign(iteration_.outerIndexPtr(), iteration_.outerIndexPtr() + iteration_.outerSize() + 1);
+      pattern_inner_.assign(iteration_.innerIndexPtr(), iteration_.innerIndexPtr() + iteration_.nonZeros());
       analysed_ = true;
     }
     lu_.factorize(iteration_);
@@ -145,7 +160,15 @@ class NewmarkFamily : public Integrator {
     factorized_h_ = h;
   }
 
+  static bool same_pattern(const SparseMatrix& m, const std::vector<int>& outer, const std::vector<int>& inner) {
+    return outer.size() == static_cast<std::size_t>(m.outerSize() + 1) &&
+           inner.size() == static_cast<std::size_t>(m.nonZeros()) &&
+           std::equal(outer.begin(), outer.end(), m.outerIndexPtr()) &&
+           std::equal(inner.begin(), inner.end(), m.innerIndexPtr());
+  }
+
   NewmarkParameters p_;
+  std::vector<int> pattern_outer_, pattern_inner_;
   double dt_ = 0;
   double factorized_h_ = -1;
   bool analysed_ = false;

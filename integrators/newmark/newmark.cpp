@@ -3,7 +3,7 @@
 //
 // Study keys ([simulation] integrator = "newmark"; parameters in
 // [simulation.newmark]): beta = 0.25, gamma = 0.5, tolerance = 1e-10
-// (relative, on the acceleration increment), abs_tolerance = 1e-12 m/s²,
+// (relative, on the acceleration increment), abs_tolerance = 1e-8 m/s²,
 // max_iterations = 25.
 #include <sstream>
 

@@ -39,6 +39,8 @@ Study read(std::shared_ptr<study::Document> doc) {
   if (auto t = root.optional_table("receptance")) s.receptance = read_receptance(*t);
   if (auto t = root.optional_table("vehicle")) s.vehicle = vehicle::read_vehicle_config(*t, *doc);
   if (auto t = root.optional_table("soil")) s.soil = soil::read_soil_config(*t);
+  if (auto t = root.optional_table("irregularity")) s.irregularity = irregularity::read_irregularity_config(*t, *doc);
+  if (auto t = root.optional_table("simulation")) s.simulation = coupled::read_simulation_config(*t);
   if (auto t = root.optional_table("foundation")) {
     FoundationSpec f;
     f.model = t->string("model");

@@ -9,7 +9,9 @@
 #include <string>
 #include <vector>
 
+#include <railvib/coupled/simulation_config.hpp>
 #include <railvib/host/plugin_loader.hpp>
+#include <railvib/irregularity/irregularity_config.hpp>
 #include <railvib/study/document.hpp>
 #include <railvib/soil/layered_soil.hpp>
 #include <railvib/track/track_config.hpp>
@@ -41,6 +43,8 @@ struct Study {
   std::optional<ReceptanceConfig> receptance;
   std::optional<vehicle::VehicleConfig> vehicle;  ///< [vehicle] (docs/vehicle.md)
   std::optional<soil::SoilConfig> soil;  ///< [soil]; its layers also reach the [foundation] plugin (soil::add_host_parameters)
+  std::optional<irregularity::IrregularityConfig> irregularity;  ///< [irregularity]
+  std::optional<coupled::SimulationConfig> simulation;  ///< [simulation]
   std::shared_ptr<const Foundation> foundation_model;  ///< made at load time (validates [foundation])
 
   [[nodiscard]] const std::filesystem::path& file() const { return document->file(); }

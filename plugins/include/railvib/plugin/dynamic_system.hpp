@@ -6,8 +6,9 @@
 //
 // with its Jacobian blocks ∂r/∂q, ∂r/∂q̇, ∂r/∂q̈ as sparse matrices, and,
 // for explicit schemes, the acceleration q̈ = a(q, q̇, t). Implementations
-// allocate nothing in these calls once constructed: the integrator provides
-// vectors of size() and the matrices keep their sparsity pattern.
+// allocate nothing in residual() and acceleration() once constructed (the
+// integrator provides vectors of size()); jacobians() is called only when an
+// implicit scheme refreshes its iteration matrix.
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
 
@@ -27,8 +28,8 @@ class DynamicSystem {
                         const Eigen::VectorXd& qdd, Eigen::VectorXd& r) = 0;
 
   /// The tangent blocks at (q, q̇, q̈, t): K_t = ∂r/∂q, C_t = ∂r/∂q̇,
-  /// M_t = ∂r/∂q̈. The pattern is fixed for the life of the system, so that an
-  /// integrator analyses it once.
+  /// M_t = ∂r/∂q̈. The sparsity pattern may change between calls (moving
+  /// contacts); an integrator re-analyses its factorisation when it does.
   virtual void jacobians(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
                          const Eigen::VectorXd& qdd, SparseMatrix& dr_dq, SparseMatrix& dr_dqd,
                          SparseMatrix& dr_dqdd) = 0;

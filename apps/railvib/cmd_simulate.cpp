@@ -1,0 +1,82 @@
+// railvib simulate STUDY -o DIR: the coupled vehicle/track run.
+#include <fstream>
+#include <iostream>
+
+#include <railvib/coupled/simulation.hpp>
+#include <railvib/io/csv.hpp>
+#include <railvib/io/gnuplot.hpp>
+#include <railvib/io/output_dir.hpp>
+
+#include "cli.hpp"
+
+namespace railvib::cli {
+
+namespace {
+
+void write_table(io::OutputDir& out, const std::string& name, const std::string& prefix,
+                 const std::vector<double>& time, const std::vector<std::vector<double>>& values) {
+  std::vector<std::string> header{"time_s"};
+  const std::size_t n = values.empty() ? 0 : values.front().size();
+  for (std::size_t i = 0; i < n; ++i) header.push_back(prefix + std::to_string(i));
+  io::CsvWriter csv(out.file(name), header);
+  std::vector<double> row(n + 1);
+  for (std::size_t k = 0; k < time.size(); ++k) {
+    row[0] = time[k];
+    std::copy(values[k].begin(), values[k].end(), row.begin() + 1);
+    csv.row(row);
+  }
+  csv.close();
+}
+
+void write_plots(io::OutputDir& out, const std::string& title, int central_sleeper) {
+  std::ofstream gp(out.file("simulation.gp"));
+  const int col = central_sleeper + 2;
+  gp << "set terminal pngcairo size 1000,800 noenhanced font ',10'\n"
+        "set output 'simulation.png'\nset datafile separator ','\nset grid\n"
+        "set multiplot layout 2,1 title " << io::gnuplot_quote(title) << "\n"
+        "set ylabel 'ground force [kN] (positive downward)'\n"
+        "plot 'ground_forces.csv' skip 1 using 1:($" << col << "/1e3) with lines lw 1.5 title 'sleeper "
+     << central_sleeper << " (central)'\n"
+        "set xlabel 'time [s]'\nset ylabel 'contact force [kN]'\n"
+        "plot 'contact_forces.csv' skip 1 using 1:($2/1e3) with lines lw 1.5 title 'wheelset 0 (leading)'\n"
+        "unset multiplot\n";
+}
+
+}  // namespace
+
+int run_simulate(int argc, char** argv) {
+  po::options_description options("options");
+  po::positional_options_description positional;
+  StudyArgs args;
+  bool plot = true;
+  add_study_options(options, positional, args, "simulate-out");
+  options.add_options()("no-plot", po::bool_switch()->notifier([&](bool v) { plot = !v; }), "skip the PNG plot");
+  if (!parse(argc, argv, "railvib simulate STUDY [-o DIR] [--set key=value]...",
+             "Coupled vehicle/track simulation: static equilibrium under gravity, then time\n"
+             "integration with the [simulation] integrator plugin, the vehicle of [vehicle]\n"
+             "riding at speed_kmh over the [track] on its [foundation] and the rail profile of\n"
+             "[irregularity]. Writes ground_forces.csv (N, positive downward, one column per\n"
+             "sleeper), contact_forces.csv (N, one column per wheelset, leading first) and\n"
+             "simulation.png.",
+             options, positional)) {
+    return 0;
+  }
+  const Study study = load_study(args.study, args.overrides);
+  const coupled::SimulationResult r = coupled::simulate(study);
+
+  io::OutputDir out(args.output);
+  write_table(out, "ground_forces.csv", "sleeper_", r.time_s, r.ground_force_n);
+  write_table(out, "contact_forces.csv", "wheelset_", r.time_s, r.contact_force_n);
+  if (plot) {
+    write_plots(out, study.title, study.require_track().sleepers / 2);
+    std::string why;
+    if (!io::run_gnuplot(out.file("simulation.gp"), out.staging(), why)) std::cerr << "railvib simulate: warning: " << why << "\n";
+    else (void)out.file("simulation.png");
+  }
+  out.commit();
+  std::cout << "simulate: " << r.steps << " steps, " << r.time_s.size() << " samples, static equilibrium in "
+            << r.static_newton_iterations << " Newton iterations -> " << out.target().string() << "\n";
+  return 0;
+}
+
+}  // namespace railvib::cli
