@@ -50,10 +50,12 @@ TEST_CASE("Midspan receptance peaks at the Euler-beam pinned-pinned frequency", 
   // The pinned–pinned mode has its nodes on the supports, so it does not see
   // them: f_pp = (π/d)²·√(EI/ρA) / (2π), the same for one rail or the
   // condensed pair. For d = 0.6 m: about 1.56 kHz.
-  // 160 sleepers: the railpad damping makes the near-cut-off waves decay
-  // before they reflect at the clamped ends; on a 40-sleeper track the peak
-  // lands on a finite-track mode 0.6 % higher.
+  // 320 sleepers: the railpad damping makes the near-cut-off waves decay
+  // before they come back from the ends; the peak then sits within 0.05 % of
+  // the infinite-track value (0.25 % off on 160 sleepers, 0.6 % on 40, where
+  // it lands on a finite-track mode).
   track::TrackConfig c = testing::mevergnies_track();
+  c.sleepers = 320;
   c.elements_per_bay = 4;  // Hermite cubics, 4 per half wave: FE error < 1e-4
   const track::TrackModel model(c, testing::make_foundation("clm", testing::mevergnies_clm()));
   const double EI = c.rail.E_pa * c.rail.I_m4, rhoA = c.rail.rho_kg_m3 * c.rail.A_m2;
@@ -68,8 +70,7 @@ TEST_CASE("Midspan receptance peaks at the Euler-beam pinned-pinned frequency", 
   const auto h = track::receptance_matrix(model, f, mid, {mid}, 1);
   Eigen::Index peak = 0;
   h.col(0).cwiseAbs().maxCoeff(&peak);
-  // 0.2 %: what remains of the finite-track effect is 0.05 %, the grid
-  // step 0.03 %.
+  // 0.2 %: the finite-track effect left is 0.05 %, the grid step 0.03 %.
   CHECK(f[static_cast<std::size_t>(peak)] == Approx(f_pp).epsilon(0.002));
 }
 

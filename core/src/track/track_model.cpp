@@ -1,5 +1,6 @@
 #include <railvib/track/track_model.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -92,11 +93,18 @@ TrackModel::TrackModel(const TrackConfig& config, std::shared_ptr<const Foundati
   const double mf = rhoA * L / 420.0;
   for (int e = 0; e < n_elements; ++e) {
     const int dofs[4] = {node_w_dof_[e], node_theta_dof_[e], node_w_dof_[e + 1], node_theta_dof_[e + 1]};
+    // Bay j lies between sleepers j−1 and j (the end bays reach the clamps).
+    // The rail stiffens with its supports, so that the whole track's
+    // compliance scales down without the rail becoming soft between stiff
+    // supports (which would exaggerate the sleeper-passing excitation).
+    const int bay = e / epb;
+    const double rail_scale = std::sqrt(site_.support_scale[std::clamp(bay - 1, 0, n - 1)] *
+                                        site_.support_scale[std::clamp(bay, 0, n - 1)]);
     for (int a = 0; a < 4; ++a) {
       if (dofs[a] < 0) continue;
       for (int b = 0; b < 4; ++b) {
         if (dofs[b] < 0) continue;
-        kk.emplace_back(dofs[a], dofs[b], kf * ke[a][b]);
+        kk.emplace_back(dofs[a], dofs[b], rail_scale * kf * ke[a][b]);
         m.emplace_back(dofs[a], dofs[b], mf * me[a][b]);
       }
     }

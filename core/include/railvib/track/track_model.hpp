@@ -13,8 +13,10 @@
 //     foundation's top DOF (or rigid ground);
 //   - transition zones: within `transition_sleepers` of either end the
 //     supports stiffen smoothly, k → k/φ, c → c/φ with
-//     φ_j = sin²(π(j+1) / (2(n_t+1))), j = 0 at the outermost sleeper, so that
-//     the track compliance rises from nearly rigid to nominal without a step.
+//     φ_j = sin²(π(j+1) / (2(n_t+1))), j = 0 at the outermost sleeper, and the
+//     rail's EI with them (geometric mean of a bay's two sleepers), so that
+//     the whole track's compliance rises from nearly rigid to nominal without
+//     a step and without the rail going soft between stiff supports.
 // DOFs are numbered along the track (rail node, then the sleeper and the
 // foundation DOFs under it), which keeps M, C, K banded.
 #include <array>
