@@ -165,7 +165,7 @@ void assemble(const Model& model, State<S>& st, double* mass) {
   }
 }
 
-void load(State<double>& st, const Eigen::VectorXd& q, const Eigen::VectorXd& qd, double t) {
+void load(State<double>& st, const Vector& q, const Vector& qd, double t) {
   RAILVIB_ASSERT(q.size() == static_cast<Eigen::Index>(st.q.size()) && qd.size() == q.size(),
                  "q and q̇ must have the model's size");
   std::copy(q.data(), q.data() + q.size(), st.q.begin());
@@ -175,13 +175,13 @@ void load(State<double>& st, const Eigen::VectorXd& q, const Eigen::VectorXd& qd
 
 }  // namespace
 
-void update_kinematics(const Model& model, Workspace& ws, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+void update_kinematics(const Model& model, Workspace& ws, const Vector& q, const Vector& qd,
                        double t) {
   load(ws.state, q, qd, t);
   kinematics(model, ws.state);
 }
 
-void evaluate(const Model& model, Workspace& ws, const Eigen::VectorXd& q, const Eigen::VectorXd& qd, double t) {
+void evaluate(const Model& model, Workspace& ws, const Vector& q, const Vector& qd, double t) {
   update_kinematics(model, ws, q, qd, t);
   apply_forces(model, ws.state, ws.point_force_n);
   double* mass = ws.M.valuePtr();
@@ -191,7 +191,7 @@ void evaluate(const Model& model, Workspace& ws, const Eigen::VectorXd& q, const
   std::copy(ws.state.g.begin(), ws.state.g.end(), ws.g.data());
 }
 
-void tangent(const Model& model, Workspace& ws, const Eigen::VectorXd& q, const Eigen::VectorXd& qd, double t,
+void tangent(const Model& model, Workspace& ws, const Vector& q, const Vector& qd, double t,
              Eigen::MatrixXd& K, Eigen::MatrixXd& C) {
   const int n = model.dofs();
   K.resize(n, n);

@@ -16,18 +16,22 @@
 
 namespace railvib::multibody {
 
+/// q and q̇ are read in place: a VectorXd, or a contiguous segment of a larger
+/// state (e.g. the vehicle part of a coupled q) without a copy.
+using Vector = Eigen::Ref<const Eigen::VectorXd>;
+
 /// Body positions, velocities, partial velocities (ws.state). No allocation.
-void update_kinematics(const Model& model, Workspace& ws, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+void update_kinematics(const Model& model, Workspace& ws, const Vector& q, const Vector& qd,
                        double t);
 
 /// M, h, g into ws.M, ws.h, ws.g (and the kinematics). No allocation.
-void evaluate(const Model& model, Workspace& ws, const Eigen::VectorXd& q, const Eigen::VectorXd& qd, double t);
+void evaluate(const Model& model, Workspace& ws, const Vector& q, const Vector& qd, double t);
 
 /// Tangent of the residual r = M q̈ + h − g at q̈ = 0 (exact, by a second
 /// forward-mode pass per column): K = ∂(h − g)/∂q, C = ∂(h − g)/∂q̇, dense n×n.
 /// The omitted ∂(M q̈)/∂q vanishes at rest, which is where the vehicle is
 /// linearised. K and C are resized if needed.
-void tangent(const Model& model, Workspace& ws, const Eigen::VectorXd& q, const Eigen::VectorXd& qd, double t,
+void tangent(const Model& model, Workspace& ws, const Vector& q, const Vector& qd, double t,
              Eigen::MatrixXd& K, Eigen::MatrixXd& C);
 
 /// Σ ½ m_i v_i·v_i + ½ ω_i·Φ_Gi ω_i from the last update (J).
