@@ -71,18 +71,17 @@ TEST_CASE("the explicit example composition is the preset") {
   const Composition& b = file.require_vehicle().composition;
   REQUIRE(a.carbodies.size() == b.carbodies.size());
   REQUIRE(a.bogies.size() == b.bogies.size());
-  // Positions are decimals in the file and sums in the preset: an ulp apart.
   for (std::size_t i = 0; i < a.carbodies.size(); ++i) {
     CHECK(a.carbodies[i].name == b.carbodies[i].name);
     CHECK(a.carbodies[i].mass_kg == b.carbodies[i].mass_kg);
     CHECK(a.carbodies[i].pitch_inertia_kg_m2 == b.carbodies[i].pitch_inertia_kg_m2);
-    CHECK(a.carbodies[i].x_m == Approx(b.carbodies[i].x_m).margin(1e-12));
+    CHECK(a.carbodies[i].x_m == b.carbodies[i].x_m);
   }
   for (std::size_t i = 0; i < a.bogies.size(); ++i) {
     CHECK(a.bogies[i].name == b.bogies[i].name);
     CHECK(a.bogie_types[static_cast<std::size_t>(a.bogies[i].type)].name ==
           b.bogie_types[static_cast<std::size_t>(b.bogies[i].type)].name);
-    CHECK(a.bogies[i].x_m == Approx(b.bogies[i].x_m).margin(1e-12));
+    CHECK(a.bogies[i].x_m == b.bogies[i].x_m);
     CHECK(a.bogies[i].carbodies == b.bogies[i].carbodies);
   }
   for (std::size_t i = 0; i < a.bogie_types.size(); ++i) {
@@ -98,4 +97,9 @@ TEST_CASE("the explicit example composition is the preset") {
     CHECK(ta.secondary.damping_ns_m == tb.secondary.damping_ns_m);
   }
   CHECK(preset.require_vehicle().hertz_constant_n_m1_5 == file.require_vehicle().hertz_constant_n_m1_5);
+  // Same data, same arithmetic: the same loads to the last bit.
+  const VehicleModelOptions o{.rigid_rail_hertz_n_m1_5 = preset.require_vehicle().hertz_constant_n_m1_5};
+  const auto la = static_equilibrium(build_vehicle_model(a, ModelKind::C, o)).wheel_load_n;
+  const auto lb = static_equilibrium(build_vehicle_model(b, ModelKind::C, o)).wheel_load_n;
+  CHECK(la == lb);
 }

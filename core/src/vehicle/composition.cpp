@@ -235,12 +235,15 @@ Composition thalys_composition() {
   type("Y230A", 3261, 2870, 2009, 2.09e6, 2.45e6);
   type("Y237A", 15650, 13750, 2050, 1.63e6, 0.93e6);
   type("Y237B", 8156, 7185, 2009, 2.09e6, 2.45e6);
+  // Positions are sums of the table's decimals; rounded to the nanometre they
+  // are the very doubles a study file writing those decimals would give.
+  auto at = [](double x) { return std::round(x * 1e9) / 1e9; };
   auto carbody = [&](std::string name, double m, double I, double x) {
-    c.carbodies.push_back({std::move(name), m, I, x, preset});
+    c.carbodies.push_back({std::move(name), m, I, at(x), preset});
     return static_cast<int>(c.carbodies.size()) - 1;
   };
   auto bogie = [&](std::string name, int t, double x, std::vector<int> on) {
-    c.bogies.push_back({std::move(name), t, x, std::move(on), preset});
+    c.bogies.push_back({std::move(name), t, at(x), std::move(on), preset});
   };
   const int pc1 = carbody("power-car-1", 26721, 1.15e6, 0.0);
   bogie("power-car-1.front", 0, lb / 2, {pc1});
