@@ -61,7 +61,8 @@ std::string spectrum_script(const std::string& csv, const std::string& png, cons
     << head(png, title) << "set xlabel 'frequency [Hz]'\n"
     << "set ylabel " << gnuplot_quote("amplitude [" + unit + "]") << "\n"
     << "set xrange [0:" << num(f_max_hz) << "]\nset yrange [0:*]\n"
-    << "plot " << gnuplot_quote(csv) << " skip 1 using 1:2 with lines lw 1.5 title 'single-sided amplitude'\n";
+    << "# 'every ::1' leaves out the DC line (a static part, e.g. gravity in a ground force, would dwarf the rest).\n"
+    << "plot " << gnuplot_quote(csv) << " skip 1 every ::1 using 1:2 with lines lw 1.5 title 'single-sided amplitude (DC not shown)'\n";
   return s.str();
 }
 
@@ -153,9 +154,12 @@ std::string comparison_spectra_script(const std::string& csv, const std::string&
   std::ostringstream s;
   s << "# Single-sided amplitude spectra of the compared series.\n"
     << head(png, title) << "set xlabel 'frequency [Hz]'\nset ylabel " << gnuplot_quote("amplitude [" + unit + "]") << "\n"
-    << "set xrange [0:" << num(f_max_hz) << "]\nset logscale y\nplot ";
+    << "set xrange [0:" << num(f_max_hz) << "]\n"
+    << "# Log axis over five decades below the largest line above DC (DC left out: a static part would dwarf the rest).\n"
+    << "stats " << gnuplot_quote(csv) << " skip 1 every ::1 using 2 nooutput\n"
+    << "set logscale y\nset yrange [STATS_max*1e-5:STATS_max*2]\nset format y '%g'\nplot ";
   for (std::size_t i = 0; i < names.size(); ++i) {
-    s << (i ? ", \\\n     " : "") << gnuplot_quote(csv) << " skip 1 using 1:" << i + 2 << " with lines lw 1.5 title "
+    s << (i ? ", \\\n     " : "") << gnuplot_quote(csv) << " skip 1 every ::1 using 1:" << i + 2 << " with lines lw 1.5 title "
       << gnuplot_quote(names[i]);
   }
   s << "\n";

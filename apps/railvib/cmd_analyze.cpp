@@ -316,7 +316,8 @@ void compare(const std::vector<an::TimeSeries>& all, const Args& a, io::OutputDi
                                       a.unit));
     plot(out, "comparison_spectra",
          an::plots::comparison_spectra_script("comparison_spectra.csv", "comparison_spectra.png",
-                                              "Amplitude spectra", names, a.unit, a.band_max));
+                                              "Single-sided amplitude spectra (DC not shown)", names, a.unit,
+                                              a.band_max));
   }
   for (const auto& s : c.series) {
     std::cout << "compare " << s.name << " vs " << names[c.base] << ": peak " << s.peak << " " << a.unit << " ("
