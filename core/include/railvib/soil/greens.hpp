@@ -13,22 +13,24 @@
 // field u_s is added in closed form (Boussinesq point: (1 − ν)/(2πμ* r);
 // uniform disc: complete elliptic integrals; disc-to-disc mean at r ≥ 6a:
 // 1/r (1 + a²/4r² + 15a⁴/64r⁴)). S(k) is the load shape (1, 2J1(ka)/ka or
-// its square). The remainder decays like k⁻² so the integral is cut at
-// k_c = max(2 k_s,max, 8/h_top) with a C∞ taper over [k_c, k_c + Δ],
-// Δ ≥ max(k_c, 25/r_min): a smooth cut produces no end-point ripple in r.
-//   - [0, k_c]: adaptive Gauss–Kronrod (15/7) panels on G(k)·k, started at
-//     the body-wave branch points and refined until the Kronrod–Gauss
-//     difference is below 1e-9 of ∫|G k| dk, which resolves the surface-wave
-//     poles (their width is ≈ β k_R with damping β);
+// its square). Quadrature:
+//   - [0, k_c], k_c = max(2 k_s,max, 8/h_top): adaptive Gauss–Kronrod
+//     (15/7) panels on G(k)·k, started at the body-wave branch points and
+//     refined until the Kronrod–Gauss difference is below 1e-9 of ∫|G k| dk,
+//     which resolves the surface-wave poles (width ≈ β k_R with damping β);
 //   - every panel at most 4π/r_max wide (two periods of J_n at the largest
-//     r), so oscillation at 100 m is integrated as well as near the source.
+//     r), so oscillation at 100 m is integrated as well as near the source;
+//   - a second subtracted term c3 k (k² + α²)^{-3/2} (spatial field
+//     c3 e^{−αr}/α) leaves a remainder ∝ (k_s/k)⁴, cut where it is below the
+//     tolerance (≥ 6 k_s, ≥ 10/h_top for the layering's e^{−2kh}).
 // Disc-to-disc means closer than 6a (overlapping or touching discs) are
 // integrated without subtraction up to k = 80/a, plus the analytic k⁻³
 // tail at r = 0.
-// Accuracy (tests/soil/greens_test.cpp, docs/soil.md): better than 1e-4
-// relative against Boussinesq (static) and within 0.3 % / 0.2° of the
-// Rayleigh-pole far field at 20 wavelengths; the undamped limit needs a
-// small damping (β ≥ 1e-3), which is physical for soils.
+// Accuracy (tests/soil/greens_test.cpp, docs/soil.md): Boussinesq < 1e-3,
+// Rayleigh-pole far field at 20 wavelengths 0.9 % / 0.4°, identical layers
+// 1e-11; the tolerance is relative to the near-field scale 1/r. The method
+// needs damping β > 0 (β = 1e-3 is enough): the undamped Rayleigh pole lies
+// on the real axis.
 #include <complex>
 #include <vector>
 
