@@ -158,3 +158,25 @@ TEST_CASE("model building rejects programming errors with a named cause") {
   CHECK_THROWS_WITH(b.add_spring_damper(s), Catch::Contains("does not exist"));
   CHECK_THROWS_WITH(std::move(b).build(), Catch::Contains("coordinate 1 moves no body"));
 }
+
+TEST_CASE("tangent at a configuration where a rotation is momentarily stationary") {
+  // R = R_y(q0·q1): at q = 0 every derivative of R vanishes in value, yet
+  // θ^{0} = q1·e_y has ∂/∂q1 = e_y, so a torque τ_y gives K_01 = −τ_y.
+  const double tau = 7.0;
+  ModelBuilder b(2);
+  const int body = b.add_body("flap", 1.0, Eigen::Vector3d(0.1, 0.2, 0.3).asDiagonal(), {0, 1},
+                              make_pose([](const auto& q, const auto&) { return T_rot_y(q[0] * q[1]) * T_disp(0, 0, -0.5); }));
+  b.add_force(make_force([=](auto& ctx) {
+    using S = std::decay_t<decltype(ctx.q(0))>;
+    ctx.add_torque(body, Vec3<S>{S(0.0), S(tau), S(0.0)});
+  }));
+  const Model model = std::move(b).build();
+  Workspace ws(model);
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(2);
+  Eigen::MatrixXd K, C;
+  tangent(model, ws, zero, zero, 0.0, K, C);
+  // g_0 = q1 τ exactly, g_1 = q0 τ: exact derivatives, round-off only.
+  CHECK(K(0, 1) == Approx(-tau).epsilon(1e-15));
+  CHECK(K(1, 0) == Approx(-tau).epsilon(1e-15));
+  CHECK(K(0, 0) == Approx(0).margin(1e-15));
+}

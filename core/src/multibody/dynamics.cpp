@@ -16,6 +16,11 @@ Vec3<S> axial_of_product(const Mat3<S>& A, const Mat3<S>& B) {
           0.5 * (row_dot(1, 0) - row_dot(0, 1))};
 }
 
+// Exactly zero, derivative parts included (a Dual zero in value may still
+// carry a derivative that the tangent needs).
+inline bool is_zero(double x) { return x == 0; }
+inline bool is_zero(const Dual& x) { return x.v == 0 && x.d == 0; }
+
 template <class S, int N>
 void body_kinematics(const Body& b, State<S>& st, BodyState<S>& out) {
   using J = Jet<S, N>;
@@ -45,15 +50,27 @@ void body_kinematics(const Body& b, State<S>& st, BodyState<S>& out) {
     out.a_bias[r] = T.e[r].duu;
   }
   out.R = R;
-  out.omega = axial_of_product(Rd, R);
-  out.alpha_bias = axial_of_product(Rdd, R);
+  // A body that only translates (a bouncing wheelset) has a constant R: its
+  // angular terms are zero and need no products.
+  bool rotates = false;
+  for (std::size_t i = 0; i < 9 && !rotates; ++i) {
+    const auto& x = T.R.m[i];
+    rotates = !is_zero(x.du) || !is_zero(x.duu);
+    for (int k = 0; k < n && !rotates; ++k) rotates = !is_zero(x.g[static_cast<std::size_t>(k)]);
+  }
+  out.omega = rotates ? axial_of_product(Rd, R) : Vec3<S>{};
+  out.alpha_bias = rotates ? axial_of_product(Rdd, R) : Vec3<S>{};
   const auto off = static_cast<std::size_t>(b.partial_offset);
   for (int k = 0; k < n; ++k) {
     const auto kk = static_cast<std::size_t>(k);
-    Mat3<S> Rk;
-    for (std::size_t i = 0; i < 9; ++i) Rk.m[i] = T.R.m[i].g[kk];
     st.d[off + kk] = {T.e[0].g[kk], T.e[1].g[kk], T.e[2].g[kk]};
-    st.theta[off + kk] = axial_of_product(Rk, R);
+    if (rotates) {
+      Mat3<S> Rk;
+      for (std::size_t i = 0; i < 9; ++i) Rk.m[i] = T.R.m[i].g[kk];
+      st.theta[off + kk] = axial_of_product(Rk, R);
+    } else {
+      st.theta[off + kk] = {};
+    }
   }
 }
 
@@ -136,9 +153,10 @@ void assemble(const Model& model, State<S>& st, double* mass) {
     const Body& b = model.body(i);
     const auto ii = static_cast<std::size_t>(i);
     const BodyState<S>& bs = st.bodies[ii];
-    const Mat3<S> Phi = bs.R * convert_mat<S>(b.inertia_kg_m2) * transpose(bs.R);
+    const bool spins = b.has_inertia;  // point masses (wheelsets here) skip the angular terms
+    const Mat3<S> Phi = spins ? bs.R * convert_mat<S>(b.inertia_kg_m2) * transpose(bs.R) : Mat3<S>{};
     const Vec3<S> f_lin = bs.a_bias * b.mass_kg;
-    const Vec3<S> f_ang = Phi * bs.alpha_bias + cross(bs.omega, Phi * bs.omega);
+    const Vec3<S> f_ang = spins ? Phi * bs.alpha_bias + cross(bs.omega, Phi * bs.omega) : Vec3<S>{};
     const Vec3<S>& F = st.force[ii];
     const Vec3<S>& T = st.torque[ii];
     const std::size_t n = b.coordinates.size();
@@ -153,9 +171,9 @@ void assemble(const Model& model, State<S>& st, double* mass) {
     if constexpr (std::is_same_v<S, double>) {
       if (mass != nullptr) {
         for (std::size_t l = 0; l < n; ++l) {
-          const Vec3<double> It = Phi * st.theta[off + l];
+          const Vec3<double> It = spins ? Phi * st.theta[off + l] : Vec3<double>{};
           for (std::size_t k = 0; k <= l; ++k) {
-            const double v = b.mass_kg * dot(st.d[off + k], st.d[off + l]) + dot(st.theta[off + k], It);
+            const double v = b.mass_kg * dot(st.d[off + k], st.d[off + l]) + (spins ? dot(st.theta[off + k], It) : 0.0);
             mass[b.mass_slots[k * n + l]] += v;
             if (k != l) mass[b.mass_slots[l * n + k]] += v;
           }

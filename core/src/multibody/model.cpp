@@ -96,6 +96,8 @@ Model ModelBuilder::build() && {
       }
     }
     b.partial_offset = offset;
+    b.has_inertia = false;
+    for (double v : b.inertia_kg_m2.m) b.has_inertia = b.has_inertia || v != 0;
     offset += n;
     for (int j : b.coordinates) {
       used[static_cast<std::size_t>(j)] = true;

@@ -29,6 +29,7 @@ struct Body {
   std::shared_ptr<const PoseFunction> pose;
   // Derived by the builder:
   int jet_size = 1;        ///< smallest supported Jet size >= coordinates.size()
+  bool has_inertia = true; ///< false for a point mass (Φ_Gi = 0)
   int partial_offset = 0;  ///< where this body's d, θ start in the workspace
   std::vector<int> mass_slots;  ///< k*n_i + l -> index into M.valuePtr()
 };
