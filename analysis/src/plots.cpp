@@ -54,15 +54,41 @@ std::string log_tics(double lo, double hi) {
 
 }  // namespace
 
+std::vector<std::array<double, 2>> max_envelope(const Spectrum& sp, double f_max_hz, std::size_t cells) {
+  std::vector<std::array<double, 2>> out;
+  if (cells == 0 || sp.bins() < 2) return out;
+  const double width = f_max_hz / static_cast<double>(cells);
+  std::size_t k = 1;
+  for (std::size_t c = 0; c < cells && k < sp.bins(); ++c) {
+    const double end = width * static_cast<double>(c + 1);
+    std::size_t best = k;
+    bool any = false;
+    for (; k < sp.bins() && sp.frequency_hz(k) < end; ++k) {
+      if (!any || sp.amplitude[k] > sp.amplitude[best]) best = k;
+      any = true;
+    }
+    if (any) out.push_back({sp.frequency_hz(best), sp.amplitude[best]});
+  }
+  return out;
+}
+
 std::string spectrum_script(const std::string& csv, const std::string& png, const std::string& title,
-                            const std::string& unit, double f_max_hz) {
+                            const std::string& unit, double f_max_hz, const std::vector<std::array<double, 2>>& envelope) {
   std::ostringstream s;
   s << "# Single-sided amplitude spectrum (peak amplitude per bin, input units).\n"
     << head(png, title) << "set xlabel 'frequency [Hz]'\n"
     << "set ylabel " << gnuplot_quote("amplitude [" + unit + "]") << "\n"
-    << "set xrange [0:" << num(f_max_hz) << "]\nset yrange [0:*]\n"
-    << "# 'every ::1' leaves out the DC line (a static part, e.g. gravity in a ground force, would dwarf the rest).\n"
-    << "plot " << gnuplot_quote(csv) << " skip 1 every ::1 using 1:2 with lines lw 1.5 title 'single-sided amplitude (DC not shown)'\n";
+    << "set xrange [0:" << num(f_max_hz) << "]\nset yrange [0:*]\n";
+  if (envelope.empty()) {
+    s << "# 'every ::1' leaves out the DC line (a static part, e.g. gravity in a ground force, would dwarf the rest).\n"
+      << "plot " << gnuplot_quote(csv) << " skip 1 every ::1 using 1:2 with lines lw 1.5 title 'single-sided amplitude (DC not shown)'\n";
+  } else {
+    s << "# The largest line of each of " << envelope.size() << " frequency cells of " << csv
+      << " (DC left out), so that gnuplot draws\n# a few thousand points, not every line; to draw them all:\n"
+      << "#   plot " << gnuplot_quote(csv) << " skip 1 every ::1 using 1:2 with lines\n$envelope << EOD\n";
+    for (const auto& p : envelope) s << num(p[0]) << "," << num(p[1]) << "\n";
+    s << "EOD\nplot $envelope using 1:2 with lines lw 1.5 title 'single-sided amplitude (DC not shown)'\n";
+  }
   return s.str();
 }
 
@@ -79,11 +105,12 @@ std::string third_octave_script(const std::string& csv, const std::string& png, 
 }
 
 std::string kb_script(const std::string& csv, const std::string& png, const std::string& title, double kb_fmax,
-                      double kb_fmax_time_s) {
+                      double kb_fmax_time_s, std::size_t every) {
   std::ostringstream s;
   s << "# DIN 4150-2 weighted severity KB_F(t), tau = 0.125 s, from the velocity in mm/s.\n"
     << head(png, title) << "set xlabel 'time [s]'\nset ylabel 'KB_F [-]'\nset yrange [0:*]\n"
-    << "plot " << gnuplot_quote(csv) << " skip 1 using 1:2 with lines lw 1.5 title 'KB_F(t)', \\\n"
+    << "plot " << gnuplot_quote(csv) << " skip 1 every " << std::max<std::size_t>(every, 1)
+    << " using 1:2 with lines lw 1.5 title 'KB_F(t)', \\\n"
     << "     '+' using (" << num(kb_fmax_time_s) << "):(" << num(kb_fmax) << ") every ::0::0 with points pt 7 ps 1.5 lc rgb 'red' title "
     << gnuplot_quote("KB_Fmax = " + short_num(kb_fmax, 4)) << "\n";
   return s.str();

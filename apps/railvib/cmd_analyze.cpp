@@ -3,6 +3,7 @@
 // series, a configuration comparison or an attenuation fit against distance.
 // Options and outputs: docs/analysis.md.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <fstream>
 #include <iostream>
@@ -236,15 +237,20 @@ void analyse_one(const an::TimeSeries& s, const Args& a, const Unit& u, io::Outp
 
   if (a.plot) {
     const std::string what = s.name + " (" + s.file.filename().string() + ")";
-    plot(out, "spectrum", an::plots::spectrum_script("spectrum.csv", "spectrum.png", "Amplitude spectrum of " + what,
-                                                     a.unit, bands.back().upper_hz));
+    const double f_plot = bands.back().upper_hz;
+    plot(out, "spectrum", an::plots::spectrum_script("spectrum.csv", "spectrum.png", "Amplitude spectrum of " + what, a.unit,
+                                                     f_plot, sp.bins() > 20000 ? an::plots::max_envelope(sp, f_plot, 4000)
+                                                                               : std::vector<std::array<double, 2>>{}));
     plot(out, "third_octave",
          an::plots::third_octave_script("third_octave.csv", "third_octave.png",
                                         "One-third-octave bands of " + what + (a.bands == "filter-bank" ? " (filter bank)" : ""),
                                         u.level_label));
     if (u.velocity) {
+      // Draw ≤ ~20 000 points, never coarser than τ/4.
+      const auto coarsest = static_cast<std::size_t>(std::max(1.0, std::floor(an::kKbTau_s / (4 * dt))));
+      const std::size_t every = std::clamp<std::size_t>((kb.kb_f.size() + 19999) / 20000, 1, coarsest);
       plot(out, "kb", an::plots::kb_script("kb.csv", "kb.png", "DIN 4150-2 weighted severity of " + what, kb.kb_fmax,
-                                           s.t0_s + kb.kb_fmax_time_s));
+                                           s.t0_s + kb.kb_fmax_time_s, every));
     }
   }
   std::cout << s.name << ": " << s.values.size() << " samples, dt = " << dt << " s; " << (u.velocity ? "PPV" : "peak")

@@ -4,24 +4,36 @@
 // folder (railvib::io::run_gnuplot runs it there) and writes the named PNG:
 // titles, axis labels with units and legends included, so that a user can
 // restyle and rerun it.
+#include <array>
+#include <cstddef>
 #include <string>
 #include <vector>
 
 #include <railvib/analysis/attenuation.hpp>
+#include <railvib/analysis/spectrum.hpp>
 
 namespace railvib::analysis::plots {
 
 /// spectrum.csv (frequency_hz, amplitude): single-sided amplitude vs frequency, 0..f_max_hz.
+/// A long record has far more lines than pixels and gnuplot takes seconds to
+/// draw them: give `envelope` (max_envelope below) and the script plots that,
+/// inline, instead of the CSV (narrow lines keep their height and place).
 [[nodiscard]] std::string spectrum_script(const std::string& csv, const std::string& png, const std::string& title,
-                                          const std::string& unit, double f_max_hz);
+                                          const std::string& unit, double f_max_hz,
+                                          const std::vector<std::array<double, 2>>& envelope = {});
+
+/// Per cell of f_max_hz/cells, the bin of largest amplitude (frequency,
+/// amplitude), DC left out.
+[[nodiscard]] std::vector<std::array<double, 2>> max_envelope(const Spectrum& s, double f_max_hz, std::size_t cells);
 
 /// third_octave.csv (centre_hz, rms, level_db, …, nominal_hz): band levels as bars.
 [[nodiscard]] std::string third_octave_script(const std::string& csv, const std::string& png, const std::string& title,
                                               const std::string& level_label);
 
-/// kb.csv (time_s, kb_f): KB_F(t) with its maximum marked.
+/// kb.csv (time_s, kb_f): KB_F(t) with its maximum marked; every `every`-th
+/// sample drawn (KB_F is smooth over τ = 0.125 s: a step of τ/4 loses nothing visible).
 [[nodiscard]] std::string kb_script(const std::string& csv, const std::string& png, const std::string& title,
-                                    double kb_fmax, double kb_fmax_time_s);
+                                    double kb_fmax, double kb_fmax_time_s, std::size_t every = 1);
 
 /// One metric against distance on log–log axes with its fits.
 struct AttenuationSeries {
