@@ -31,6 +31,10 @@ fs::path scratch() {
     fs::path d = fs::temp_directory_path() / ("railvib-analyze-test-" + std::to_string(::getpid()));
     fs::remove_all(d);
     fs::create_directories(d);
+    std::atexit([] {
+      std::error_code ec;
+      fs::remove_all(fs::temp_directory_path() / ("railvib-analyze-test-" + std::to_string(::getpid())), ec);
+    });
     return d;
   }();
   return dir;
