@@ -73,6 +73,7 @@ class RigidRailContact final : public mb::Force {
 }  // namespace
 
 VehicleModel build_vehicle_model(const Composition& c, ModelKind kind, const VehicleModelOptions& o) {
+  validate(c, 0.0);  // compositions built in code get the reader's checks (wheel clearance aside)
   VehicleModel vm;
   vm.kind = kind;
   const int n = dof_count(c, kind);

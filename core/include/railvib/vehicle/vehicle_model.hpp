@@ -45,6 +45,7 @@ struct VehicleModel {
   double rigid_rail_hertz_n_m1_5 = 0;  ///< as built (0: no rail)
 };
 
+/// Checks `c` with validate() (InputError on a bad composition) and builds the model.
 [[nodiscard]] VehicleModel build_vehicle_model(const Composition& c, ModelKind kind, const VehicleModelOptions& o);
 
 /// Number of coordinates without building: C: 2 per carbody and bogie + 1 per
