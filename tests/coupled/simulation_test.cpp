@@ -174,9 +174,9 @@ TEST_CASE("The same study and seed give the same numbers", "[coupled]") {
 }
 
 TEST_CASE("A deep dip makes the wheel lose contact, and contact comes back", "[coupled]") {
-  // A 3 mm, 0.4 m cosine dip at 300 km/h: the wheelset cannot follow (its
-  // free fall over the dip would need 0.2 g·t² ≫ 3 mm? no: t = 5 ms, ½gt² =
-  // 0.1 mm), so the contact force drops to exactly zero, then recovers.
+  // A 3 mm, 0.4 m cosine dip at 300 km/h is crossed in 5 ms; in that time
+  // the wheelset can fall only ~½(g + N/m)t² ≈ 0.7 mm, so it leaves the rail:
+  // the contact force drops to exactly zero, then recovers.
   auto text = study_text("[irregularity]\nkind = \"none\"\ndefects = [{ x = 20.0, length = 0.4, amplitude = -3e-3 }]\n");
   const auto r = coupled::simulate(parse_study(text, "s.toml",
                                                {"simulation.start_x=15.0", "simulation.duration=0.2", "vehicle.speed_kmh=300",

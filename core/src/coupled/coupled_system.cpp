@@ -73,8 +73,7 @@ CoupledSystem::CoupledSystem(std::shared_ptr<const vehicle::VehicleModel> vehicl
   mass_solver_->ldlt.compute(mass);
   mass_solver_->ok = mass_solver_->ldlt.info() == Eigen::Success && (mass_solver_->ldlt.vectorD().array() > 0).all();
   scratch_.resize(nv_ + nt_);
-  qv_.resize(nv_);
-  qdv_.resize(nv_);
+  zero_v_ = Eigen::VectorXd::Zero(nv_);
 }
 
 double CoupledSystem::rail_height(const track::RailPoint& p, const Eigen::VectorXd& q) const {
@@ -98,9 +97,8 @@ double CoupledSystem::contact_force(int w, double t, const Eigen::VectorXd& q) c
 
 void CoupledSystem::residual(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd,
                              Eigen::VectorXd& r) {
-  qv_ = q.head(nv_);
-  qdv_ = qd.head(nv_);
-  multibody::evaluate(vehicle_->mb, ws_, qv_, qdv_, t);
+  // The kernel takes Eigen::Ref: the vehicle segments are passed without a copy.
+  multibody::evaluate(vehicle_->mb, ws_, q.head(nv_), qd.head(nv_), t);
   r.head(nv_).noalias() = ws_.M * qdd.head(nv_);
   r.head(nv_) += ws_.h - ws_.g;
   auto rt = r.segment(nv_, nt_);
@@ -130,8 +128,7 @@ void CoupledSystem::jacobians(double t, const Eigen::VectorXd& q, const Eigen::V
   // far less than the contact stiffness changes — which are exact here. The
   // Newton iterations converge on the exact residual either way.
   (void)qd;
-  qv_ = q.head(nv_);
-  multibody::evaluate(vehicle_->mb, ws_, qv_, qdv_.setZero(), t);
+  multibody::evaluate(vehicle_->mb, ws_, q.head(nv_), zero_v_, t);
   std::vector<Eigen::Triplet<double>> k = constant_dq_, c = constant_dqd_, m = constant_dqdd_;
   for (const auto& [i, j] : vehicle_k_pattern_) k.emplace_back(i, j, tangent_k_(i, j));
   for (const auto& [i, j] : vehicle_c_pattern_) c.emplace_back(i, j, tangent_c_(i, j));

@@ -83,7 +83,7 @@ class CoupledSystem final : public DynamicSystem {
   // coordinates) factorised once.
   struct MassSolver;
   std::shared_ptr<MassSolver> mass_solver_;
-  Eigen::VectorXd scratch_, qv_, qdv_;
+  Eigen::VectorXd scratch_, zero_v_;
 };
 
 }  // namespace railvib::coupled
