@@ -10,6 +10,8 @@
 #include <railvib/analysis/metrics.hpp>
 #include <railvib/io/csv.hpp>
 #include <railvib/io/output_dir.hpp>
+#include <railvib/soil/abaqus_loads.hpp>
+#include <railvib/soil/quasi_static_passage.hpp>
 #include <railvib/study/study.hpp>
 
 #include "cli.hpp"

@@ -2,7 +2,7 @@
 #include <fstream>
 #include <iostream>
 
-#include <railvib/coupled/simulation.hpp>
+#include <railvib/study/study.hpp>
 #include <railvib/io/csv.hpp>
 #include <railvib/io/gnuplot.hpp>
 #include <railvib/io/output_dir.hpp>

@@ -8,6 +8,7 @@
 #include <railvib/io/csv.hpp>
 #include <railvib/io/output_dir.hpp>
 #include <railvib/soil/clm_fit.hpp>
+#include <railvib/soil/clm_fit_files.hpp>
 #include <railvib/soil/greens.hpp>
 #include <railvib/study/study.hpp>
 

@@ -22,6 +22,7 @@
 
 #include <railvib/plugin/foundation.hpp>
 #include <railvib/soil/footprint.hpp>
+#include <railvib/soil/host_parameters.hpp>
 
 namespace {
 

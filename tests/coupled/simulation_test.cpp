@@ -6,6 +6,7 @@
 #include <numeric>
 
 #include <railvib/coupled/simulation.hpp>
+#include <railvib/study/study.hpp>
 #include <railvib/io/csv.hpp>
 #include <railvib/vehicle/rigid_track.hpp>
 

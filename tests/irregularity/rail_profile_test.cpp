@@ -8,6 +8,7 @@
 
 #include <railvib/irregularity/fra_spectrum.hpp>
 #include <railvib/irregularity/irregularity_config.hpp>
+#include <railvib/study/sections.hpp>
 
 #include "support/cli_runner.hpp"
 
@@ -109,7 +110,7 @@ TEST_CASE("A measured profile is read and interpolated; bad files are refused", 
 TEST_CASE("The [irregularity] section is checked", "[irregularity]") {
   auto read = [](const std::string& body) {
     auto doc = study::Document::parse("[irregularity]\n" + body, "s.toml");
-    return read_irregularity_config(doc->root().table("irregularity"), *doc);
+    return study::read_irregularity(doc->root().table("irregularity"), *doc);
   };
   const auto c = read("kind = \"fra\"\nfra_class = 6\nseed = 3\ndefects = [{ x = 5.0, length = 0.3, amplitude = -1e-3 }]\n");
   CHECK(c.kind == IrregularityConfig::Kind::fra);

@@ -2,13 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <numbers>
 #include <sstream>
 
 #include <Eigen/Dense>
 
 #include <railvib/io/csv.hpp>
+#include <railvib/soil/host_parameters.hpp>
 
 namespace railvib::soil {
 
@@ -162,19 +162,6 @@ std::string fmt(double v) {
 
 }  // namespace
 
-std::complex<double> clm_chain_flexibility(const ClmParameters& p, double omega, int n) {
-  using C = std::complex<double>;
-  const C s(p.k_n_m - omega * omega * p.mass_kg, omega * p.c_ns_m);
-  const C t(p.k_coupling_n_m, omega * p.c_coupling_ns_m);
-  n = std::abs(n);
-  if (std::abs(t) < 1e-14 * std::abs(s)) return n == 0 ? 1.0 / s : C(0);
-  C disc = std::sqrt(s * (s + 4.0 * t));
-  // z = 2t / ((s + 2t) + disc): the root with |z| < 1, without cancellation.
-  if (std::abs((s + 2.0 * t) + disc) < std::abs((s + 2.0 * t) - disc)) disc = -disc;
-  const C z = 2.0 * t / ((s + 2.0 * t) + disc);
-  return std::pow(z, n) / disc;
-}
-
 ClmFitSpec clm_fit_spec_from_parameters(const Parameters& p) {
   ClmFitSpec s;
   if (p.has("band")) {
@@ -263,34 +250,6 @@ std::string describe(const ClmFit& f) {
     << fmt(f.max_phase_error_deg) << " deg; neighbour: max " << fmt(f.max_cross_error_db) << " dB\n"
     << "  " << f.note << "\n";
   return s.str();
-}
-
-void write_clm_fit(const ClmFit& f, const std::filesystem::path& csv_path, const std::filesystem::path& toml_path) {
-  io::CsvWriter csv(csv_path, {"parameter", "value"});
-  const auto& p = f.parameters;
-  csv.row("mass_kg", {p.mass_kg});
-  csv.row("k_n_m", {p.k_n_m});
-  csv.row("c_ns_m", {p.c_ns_m});
-  csv.row("k_coupling_n_m", {p.k_coupling_n_m});
-  csv.row("c_coupling_ns_m", {p.c_coupling_ns_m});
-  csv.row("max_error_db", {f.max_error_db});
-  csv.row("rms_error_db", {f.rms_error_db});
-  csv.row("max_phase_error_deg", {f.max_phase_error_deg});
-  csv.row("max_cross_error_db", {f.max_cross_error_db});
-  csv.row("f_lo_hz", {f.spec.f_lo_hz});
-  csv.row("f_hi_hz", {f.spec.f_hi_hz});
-  csv.close();
-  std::ofstream t(toml_path);
-  t << "# CLM parameters fitted by railvib (impedance-fitted) over " << io::format_number(f.spec.f_lo_hz) << "-"
-    << io::format_number(f.spec.f_hi_hz) << " Hz; direct flexibility error max " << fmt(f.max_error_db)
-    << " dB.\n# " << f.note << "\n[foundation]\nmodel = \"clm\"\n"
-    << "mass = " << io::format_number(p.mass_kg) << "\n"
-    << "k = " << io::format_number(p.k_n_m) << "\n"
-    << "c = " << io::format_number(p.c_ns_m) << "\n"
-    << "k_coupling = " << io::format_number(p.k_coupling_n_m) << "\n"
-    << "c_coupling = " << io::format_number(p.c_coupling_ns_m) << "\n";
-  t.flush();
-  if (!t) throw std::runtime_error("write to '" + toml_path.string() + "' failed");
 }
 
 }  // namespace railvib::soil

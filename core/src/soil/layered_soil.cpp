@@ -7,43 +7,9 @@
 
 #include <Eigen/Dense>
 
-#include <railvib/track/track_config.hpp>
-
 namespace railvib::soil {
 
-double Layer::shear_speed_m_s() const { return std::sqrt(shear_modulus_pa() / rho_kg_m3); }
-double Layer::pressure_speed_m_s() const {
-  return std::sqrt(2 * shear_modulus_pa() * (1 - nu) / (1 - 2 * nu) / rho_kg_m3);
-}
-
 namespace {
-
-std::string layer_reason(const Layer& l, std::size_t i, std::size_t n) {
-  std::ostringstream s;
-  const bool last = i + 1 == n;
-  const std::string name = last ? "the half-space (last layer)" : "layer " + std::to_string(i + 1);
-  if (!(l.E_pa > 0) || !std::isfinite(l.E_pa)) s << name << ": E must be > 0 (got " << l.E_pa << ")";
-  else if (!(l.nu > -1 && l.nu < 0.5)) s << name << ": nu must be in (-1, 0.5) (got " << l.nu << "; 0.5 is incompressible)";
-  else if (!(l.rho_kg_m3 > 0) || !std::isfinite(l.rho_kg_m3)) s << name << ": rho must be > 0 (got " << l.rho_kg_m3 << ")";
-  else if (!(l.damping >= 0 && l.damping < 0.5)) s << name << ": damping must be in [0, 0.5) (got " << l.damping << ")";
-  else if (!last && !(l.thickness_m > 0 && std::isfinite(l.thickness_m)))
-    s << name << ": thickness must be > 0 (got " << l.thickness_m << ")";
-  return s.str();
-}
-
-std::vector<double> positive_list(const study::Table& t, const std::string& key, bool allow_zero) {
-  std::vector<double> v;
-  if (!t.has(key)) return v;
-  v = t.numbers(key);
-  for (double x : v) {
-    if (!std::isfinite(x) || (allow_zero ? x < 0 : x <= 0)) {
-      std::ostringstream s;
-      s << "every value must be " << (allow_zero ? ">= 0" : "> 0") << " (got " << x << ")";
-      t.fail(key, s.str());
-    }
-  }
-  return v;
-}
 
 Complex branch_sqrt(Complex z) {
   Complex s = std::sqrt(z);
@@ -56,110 +22,11 @@ using M4 = Eigen::Matrix4cd;
 
 }  // namespace
 
-void check_layers(const std::vector<Layer>& layers, const SourceLocation& where, const std::string& key) {
-  if (layers.empty()) throw InputError(where, key, "needs at least the half-space (one layer without thickness)");
-  for (std::size_t i = 0; i < layers.size(); ++i) {
-    const std::string r = layer_reason(layers[i], i, layers.size());
-    if (!r.empty()) throw InputError(where, key, r);
-  }
-}
-
-SoilConfig read_soil_config(const study::Table& t) {
-  SoilConfig c;
-  c.where = t.where("layers");
-  const auto layers = t.tables("layers");
-  if (layers.empty()) t.fail("layers", "needs at least the half-space (one layer without thickness)");
-  for (std::size_t i = 0; i < layers.size(); ++i) {
-    const auto& lt = layers[i];
-    const bool last = i + 1 == layers.size();
-    Layer l;
-    if (last && lt.has("thickness")) {
-      lt.fail("thickness", "the last layer is the half-space and has no thickness (add a layer below it)");
-    }
-    if (!last) {
-      if (!lt.has("thickness")) {
-        lt.fail("thickness", "missing: only the last layer (the half-space) has no thickness; a layer above it needs one");
-      }
-      l.thickness_m = lt.number("thickness");
-    }
-    l.E_pa = lt.number("E");
-    l.nu = lt.number("nu");
-    l.rho_kg_m3 = lt.number("rho");
-    l.damping = lt.number_or("damping", 0.0);
-    lt.finish();
-    const std::string r = layer_reason(l, i, layers.size());
-    if (!r.empty()) {
-      std::string key = "thickness";
-      if (r.find(": E ") != std::string::npos) key = "E";
-      else if (r.find(": nu ") != std::string::npos) key = "nu";
-      else if (r.find(": rho ") != std::string::npos) key = "rho";
-      else if (r.find(": damping ") != std::string::npos) key = "damping";
-      throw InputError(lt.where(key), lt.qualified(key), r);
-    }
-    c.layers.push_back(l);
-  }
-  c.receivers_m = positive_list(t, "receivers", false);
-  c.greens_frequencies_hz = positive_list(t, "greens_frequencies", true);
-  c.greens_distances_m = positive_list(t, "greens_distances", false);
-  t.finish();
-  return c;
-}
-
-void add_host_parameters(const SoilConfig* soil, const track::TrackConfig* track, Parameters& p) {
-  std::vector<std::string> keys;
-  if (soil != nullptr) {
-    std::vector<double> h, E, nu, rho, beta;
-    for (std::size_t i = 0; i < soil->layers.size(); ++i) {
-      const auto& l = soil->layers[i];
-      if (i + 1 < soil->layers.size()) h.push_back(l.thickness_m);
-      E.push_back(l.E_pa);
-      nu.push_back(l.nu);
-      rho.push_back(l.rho_kg_m3);
-      beta.push_back(l.damping);
-    }
-    for (auto& [k, v] : {std::pair<const char*, std::vector<double>*>{"soil.thickness", &h}, {"soil.E", &E},
-                         {"soil.nu", &nu}, {"soil.rho", &rho}, {"soil.damping", &beta}}) {
-      p.set(k, *v, soil->where);
-      keys.emplace_back(k);
-    }
-  }
-  if (track != nullptr) {
-    p.set("track.spacing", track->spacing_m);
-    p.set("track.sleeper_length", track->sleeper_length_m);
-    p.set("track.sleeper_width", track->sleeper_width_m);
-    p.set("track.sleepers", static_cast<double>(track->sleepers));
-    for (const char* k : {"track.spacing", "track.sleeper_length", "track.sleeper_width", "track.sleepers"}) keys.emplace_back(k);
-  }
-  // Reading marks them used: plugins that do not need them are not refused.
-  for (const auto& k : keys) {
-    if (k.rfind("soil.", 0) == 0) (void)p.numbers(k);
-    else (void)p.number(k);
-  }
-}
-
-std::optional<std::vector<Layer>> layers_from_parameters(const Parameters& p) {
-  if (!p.has("soil.E")) return std::nullopt;
-  const auto h = p.numbers("soil.thickness");
-  const auto E = p.numbers("soil.E");
-  const auto nu = p.numbers("soil.nu");
-  const auto rho = p.numbers("soil.rho");
-  const auto beta = p.numbers("soil.damping");
-  if (E.empty() || nu.size() != E.size() || rho.size() != E.size() || beta.size() != E.size() || h.size() + 1 != E.size()) {
-    p.fail("soil.E", "inconsistent reserved soil.* keys (one thickness per finite layer, one E, nu, rho, damping per layer)");
-  }
-  std::vector<Layer> layers(E.size());
-  for (std::size_t i = 0; i < E.size(); ++i) {
-    layers[i] = Layer{i < h.size() ? h[i] : 0.0, E[i], nu[i], rho[i], beta[i]};
-  }
-  check_layers(layers, p.where("soil.E"), "soil.layers");
-  return layers;
-}
-
 LayeredSoil::LayeredSoil(const std::vector<Layer>& layers, double omega) : omega_(omega) {
   if (layers.empty()) throw std::invalid_argument("LayeredSoil: no layers");
   if (!(omega > 0) || !std::isfinite(omega)) throw std::invalid_argument("LayeredSoil: omega must be > 0");
   for (std::size_t i = 0; i < layers.size(); ++i) {
-    const std::string r = layer_reason(layers[i], i, layers.size());
+    const std::string r = layer_problem(layers[i], i, layers.size());
     if (!r.empty()) throw std::invalid_argument("LayeredSoil: " + r);
   }
   for (std::size_t i = 0; i < layers.size(); ++i) {

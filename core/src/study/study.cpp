@@ -2,6 +2,9 @@
 
 #include <cmath>
 
+#include <railvib/soil/host_parameters.hpp>
+#include <railvib/study/sections.hpp>
+
 namespace railvib {
 
 std::vector<double> ReceptanceConfig::frequencies_hz() const {
@@ -35,12 +38,12 @@ Study read(std::shared_ptr<study::Document> doc) {
   if (root.has("plugin_path")) {
     for (const auto& p : root.strings("plugin_path")) s.plugin_path.push_back(doc->resolve(p));
   }
-  if (auto t = root.optional_table("track")) s.track = track::read_track_config(*t);
+  if (auto t = root.optional_table("track")) s.track = study::read_track(*t);
   if (auto t = root.optional_table("receptance")) s.receptance = read_receptance(*t);
-  if (auto t = root.optional_table("vehicle")) s.vehicle = vehicle::read_vehicle_config(*t, *doc);
-  if (auto t = root.optional_table("soil")) s.soil = soil::read_soil_config(*t);
-  if (auto t = root.optional_table("irregularity")) s.irregularity = irregularity::read_irregularity_config(*t, *doc);
-  if (auto t = root.optional_table("simulation")) s.simulation = coupled::read_simulation_config(*t);
+  if (auto t = root.optional_table("vehicle")) s.vehicle = study::read_vehicle(*t, *doc);
+  if (auto t = root.optional_table("soil")) s.soil = study::read_soil(*t);
+  if (auto t = root.optional_table("irregularity")) s.irregularity = study::read_irregularity(*t, *doc);
+  if (auto t = root.optional_table("simulation")) s.simulation = study::read_simulation(*t);
   if (auto t = root.optional_table("foundation")) {
     FoundationSpec f;
     f.model = t->string("model");

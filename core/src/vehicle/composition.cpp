@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
-#include <map>
 #include <sstream>
 
 namespace railvib::vehicle {
@@ -26,8 +25,7 @@ int Composition::wheelset_count() const {
 
 namespace {
 
-enum class Part { bogie_type, carbody, bogie };
-using Fail = std::function<void(Part, std::size_t, const std::string& key, const std::string& reason)>;
+using Part = CompositionPart;
 
 std::string fmt(double v) {
   std::ostringstream s;
@@ -35,9 +33,9 @@ std::string fmt(double v) {
   return s.str();
 }
 
-// Rules on a composition whose scalar values are already checked (> 0 and
-// so on): references, sharing, supports and overlaps.
-void check_structure(const Composition& c, double wheel_radius_m, const Fail& fail) {
+}  // namespace
+
+void check_structure(const Composition& c, double wheel_radius_m, const CompositionFailure& fail) {
   if (c.carbodies.empty()) {
     fail(Part::carbody, 0, "", "a composition needs at least one carbody");
     return;
@@ -93,94 +91,6 @@ void check_structure(const Composition& c, double wheel_radius_m, const Fail& fa
            "the centre of gravity of carbody '" + c.carbodies[k].name + "' (x = " + fmt(xc) +
                " m) must lie strictly between its two bogies (x = " + fmt(x0) + " and " + fmt(x1) + " m)");
   }
-}
-
-Suspension read_suspension(const study::Table& t) {
-  Suspension s;
-  s.stiffness_n_m = t.positive("k");
-  s.damping_ns_m = t.non_negative_or("c", 0);
-  t.finish();
-  return s;
-}
-
-std::string read_name(const study::Table& t, std::map<std::string, std::string>& seen, const std::string& kind) {
-  const std::string name = t.string("name");
-  if (name.empty()) t.fail("name", "must not be empty");
-  if (auto it = seen.find(name); it != seen.end()) t.fail("name", "duplicate name '" + name + "' (already used by " + it->second + ")");
-  seen[name] = kind + " " + t.where("name").str();
-  return name;
-}
-
-}  // namespace
-
-Composition read_composition(const study::Table& t, double wheel_radius_m) {
-  Composition c;
-  c.name = t.string_or("name", "");
-  std::map<std::string, std::string> types_seen, names_seen;
-  const auto type_tables = t.tables("bogie_types");
-  for (const auto& tt : type_tables) {
-    BogieType b;
-    b.where = tt.where();
-    b.name = read_name(tt, types_seen, "bogie type");
-    b.mass_kg = tt.positive("mass");
-    b.pitch_inertia_kg_m2 = tt.positive("pitch_inertia");
-    b.wheelset_mass_kg = tt.positive("wheelset_mass");
-    b.wheelset_offsets_m = tt.numbers("wheelsets");
-    if (b.wheelset_offsets_m.size() < 2) tt.fail("wheelsets", "a bogie needs at least two wheelsets (positions from its centre, m)");
-    for (std::size_t i = 0; i < b.wheelset_offsets_m.size(); ++i)
-      for (std::size_t j = 0; j < i; ++j)
-        if (b.wheelset_offsets_m[i] == b.wheelset_offsets_m[j]) tt.fail("wheelsets", "two wheelsets at the same position");
-    b.primary = read_suspension(tt.table("primary"));
-    b.secondary = read_suspension(tt.table("secondary"));
-    tt.finish();
-    c.bogie_types.push_back(std::move(b));
-  }
-  const auto carbody_tables = t.tables("carbodies");
-  for (const auto& ct : carbody_tables) {
-    Carbody k;
-    k.where = ct.where();
-    k.name = read_name(ct, names_seen, "carbody");
-    k.mass_kg = ct.positive("mass");
-    k.pitch_inertia_kg_m2 = ct.positive("pitch_inertia");
-    k.x_m = ct.number("x");
-    ct.finish();
-    c.carbodies.push_back(std::move(k));
-  }
-  const auto bogie_tables = t.tables("bogies");
-  for (const auto& bt : bogie_tables) {
-    Bogie b;
-    b.where = bt.where();
-    b.name = read_name(bt, names_seen, "bogie");
-    const std::string type = bt.string("type");
-    auto it = std::find_if(c.bogie_types.begin(), c.bogie_types.end(), [&](const BogieType& x) { return x.name == type; });
-    if (it == c.bogie_types.end()) {
-      std::string known;
-      for (const auto& x : c.bogie_types) known += (known.empty() ? "" : ", ") + x.name;
-      bt.fail("type", "no bogie type named '" + type + "' (bogie_types: " + known + ")");
-    }
-    b.type = static_cast<int>(it - c.bogie_types.begin());
-    b.x_m = bt.number("x");
-    for (const auto& name : bt.strings("carbodies")) {
-      auto ci = std::find_if(c.carbodies.begin(), c.carbodies.end(), [&](const Carbody& x) { return x.name == name; });
-      if (ci == c.carbodies.end()) {
-        bt.fail("carbodies", "secondary suspension of bogie '" + b.name + "' attached to '" + name +
-                                 "', which is not a carbody of this composition");
-      }
-      const int idx = static_cast<int>(ci - c.carbodies.begin());
-      if (std::find(b.carbodies.begin(), b.carbodies.end(), idx) != b.carbodies.end())
-        bt.fail("carbodies", "carbody '" + name + "' listed twice");
-      b.carbodies.push_back(idx);
-    }
-    bt.finish();
-    c.bogies.push_back(std::move(b));
-  }
-  t.finish();
-  check_structure(c, wheel_radius_m, [&](Part p, std::size_t i, const std::string& key, const std::string& reason) {
-    const auto& tabs = p == Part::bogie_type ? type_tables : (p == Part::carbody ? carbody_tables : bogie_tables);
-    if (tabs.empty()) t.fail(p == Part::carbody ? "carbodies" : "bogies", reason);
-    tabs[i].fail(key, reason);
-  });
-  return c;
 }
 
 void validate(const Composition& c, double wheel_radius_m) {

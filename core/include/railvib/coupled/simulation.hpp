@@ -1,12 +1,11 @@
 #pragma once
-// A coupled vehicle/track run from a study: static equilibrium of vehicle +
-// track under gravity first (DESIGN §3: no drop-in transient), then time
-// integration by the study's integrator plugin, sampled every output_dt.
+// A coupled vehicle/track run: static equilibrium of vehicle + track under
+// gravity first (DESIGN §3: no drop-in transient), then time integration,
+// sampled every output_dt.
 #include <string>
 #include <vector>
 
 #include <railvib/coupled/coupled_system.hpp>
-#include <railvib/study/study.hpp>
 
 namespace railvib::coupled {
 
@@ -22,9 +21,5 @@ struct SimulationResult {
 /// Static equilibrium r(q, 0, 0, t) = 0 by damped Newton from `q` (updated in
 /// place). Throws NumericalError when it does not converge.
 int solve_static_equilibrium(CoupledSystem& system, double t, Eigen::VectorXd& q);
-
-/// Builds the coupled system of a study ([track], [foundation], [vehicle],
-/// [simulation], optional [irregularity]) and runs it.
-[[nodiscard]] SimulationResult simulate(const Study& study);
 
 }  // namespace railvib::coupled

@@ -13,7 +13,6 @@
 #include <vector>
 
 #include <railvib/irregularity/rail_profile.hpp>
-#include <railvib/study/document.hpp>
 
 namespace railvib::irregularity {
 
@@ -28,8 +27,6 @@ struct IrregularityConfig {
   std::filesystem::path profile_file;
   std::vector<LocalDefect> defects;
 };
-
-[[nodiscard]] IrregularityConfig read_irregularity_config(const study::Table& t, const study::Document& doc);
 
 /// The profile the config describes, covering [x_begin, x_end] (m).
 [[nodiscard]] RailProfile make_rail_profile(const IrregularityConfig& c, double x_begin_m, double x_end_m);

@@ -4,10 +4,7 @@
 // d_c) whose dynamic flexibility between sleepers matches the soil's
 // footprint flexibility (footprint.hpp) over a frequency band.
 //
-// Model: an infinite chain, per sleeper s = k_f + iωd_f − ω²m_f to the
-// bedrock and t = k_c + iωd_c to each neighbour. Its flexibility between
-// sleepers n apart is F_n = z^{|n|} / √(s (s + 4t)), z the root of
-// t z² − (s + 2t) z + t = 0 with |z| < 1.
+// Model: the infinite CLM chain of clm_chain.hpp.
 // Target: F_0, F_1, F_2 of the soil (or a CSV of F_0, F_1) at log-spaced
 // frequencies in the band. Residuals: the complex logarithm ln(F_clm/F_target)
 // (real part = level error in nepers, imaginary part = phase error),
@@ -24,25 +21,11 @@
 #include <vector>
 
 #include <railvib/core/parameters.hpp>
+#include <railvib/soil/clm_chain.hpp>
 #include <railvib/soil/footprint.hpp>
 #include <railvib/soil/layered_soil.hpp>
 
 namespace railvib::soil {
-
-struct ClmParameters {
-  double mass_kg = 0;
-  double k_n_m = 0;
-  double c_ns_m = 0;
-  double k_coupling_n_m = 0;
-  double c_coupling_ns_m = 0;
-  [[nodiscard]] bool passive() const {
-    return mass_kg >= 0 && k_n_m > 0 && c_ns_m >= 0 && c_ns_m + 4 * std::min(c_coupling_ns_m, 0.0) >= 0 &&
-           k_n_m + 4 * std::min(k_coupling_n_m, 0.0) >= 0;
-  }
-};
-
-/// Flexibility F_n of the infinite CLM chain [m/N] at ω (e^{+iωt}).
-[[nodiscard]] std::complex<double> clm_chain_flexibility(const ClmParameters& p, double omega_rad_s, int n);
 
 /// What to fit: the soil (layers + footprint + spacing) or a target CSV.
 struct ClmFitSpec {
@@ -82,9 +65,5 @@ struct ClmFit {
 
 /// Human-readable summary (parameters, errors, passivity note).
 [[nodiscard]] std::string describe(const ClmFit& fit);
-
-/// clm_fit.csv (parameter,value: the five parameters in SI units and the
-/// errors) and clm_fit.toml (a [foundation] section for model = "clm").
-void write_clm_fit(const ClmFit& fit, const std::filesystem::path& csv, const std::filesystem::path& toml);
 
 }  // namespace railvib::soil

@@ -1,6 +1,6 @@
 #pragma once
-// Horizontally layered visco-elastic half-space ([soil], DESIGN §4–5) and its
-// surface flexibility in the wavenumber domain.
+// Horizontally layered visco-elastic half-space (layer.hpp) and its surface
+// flexibility in the wavenumber domain.
 //
 // Method: direct stiffness matrices of Kausel & Roësset (1981, "Stiffness
 // matrices for layered soils", BSSA 71) for P-SV waves, written with the
@@ -23,68 +23,13 @@
 // G_zz ≈ (1 − ν)/(μ* k), G_rz ≈ −(1 − 2ν)/(2 μ* k) (μ* complex), which the
 // spatial integration subtracts and adds back in closed form (Boussinesq).
 #include <complex>
-#include <optional>
-#include <string>
 #include <vector>
 
-#include <railvib/core/error.hpp>
-#include <railvib/core/parameters.hpp>
-#include <railvib/study/document.hpp>
-
-namespace railvib::track {
-struct TrackConfig;
-}
+#include <railvib/soil/layer.hpp>
 
 namespace railvib::soil {
 
 using Complex = std::complex<double>;
-
-/// One layer; the last layer of a soil is the half-space (thickness 0).
-struct Layer {
-  double thickness_m = 0;
-  double E_pa = 0;
-  double nu = 0;
-  double rho_kg_m3 = 0;
-  double damping = 0;  ///< hysteretic damping ratio β
-
-  [[nodiscard]] double shear_modulus_pa() const { return E_pa / (2 * (1 + nu)); }
-  [[nodiscard]] double shear_speed_m_s() const;
-  [[nodiscard]] double pressure_speed_m_s() const;
-};
-
-/// [soil] of a study file (DESIGN §5).
-struct SoilConfig {
-  std::vector<Layer> layers;                  ///< top to bottom, last = half-space
-  std::vector<double> receivers_m;            ///< distances from the track centre line
-  std::vector<double> greens_frequencies_hz;  ///< grid of `railvib soil`
-  std::vector<double> greens_distances_m;     ///< grid of `railvib soil`
-  SourceLocation where;                       ///< of the `layers` key
-};
-
-/// Reads and checks [soil]: every layer needs E > 0, 0 ≤ ν < 0.5 (−1 < ν
-/// accepted), ρ > 0, 0 ≤ damping < 0.5, thickness > 0 except the last, which
-/// must have none. Receivers and distances must be > 0, frequencies ≥ 0.
-[[nodiscard]] SoilConfig read_soil_config(const study::Table& t);
-
-/// Checks a layer list outside a study file (throws InputError at `where`).
-void check_layers(const std::vector<Layer>& layers, const SourceLocation& where, const std::string& key);
-
-// --- The soil as a foundation plugin sees it --------------------------------
-// A plugin receives only its [foundation] table. The host adds the study's
-// [soil] layers and the track geometry to those Parameters under reserved
-// dotted keys (a user cannot write a dotted key as a flat number there):
-//   soil.thickness [m] (one per finite layer), soil.E [Pa], soil.nu,
-//   soil.rho [kg/m^3], soil.damping (one per layer, half-space last);
-//   track.spacing, track.sleeper_length, track.sleeper_width [m] (0: not
-//   given), track.sleepers.
-// Their locations point at the [soil] / [track] sections. They are marked
-// used, so plugins that ignore them are unaffected.
-void add_host_parameters(const SoilConfig* soil, const track::TrackConfig* track, Parameters& p);
-
-/// The layers from the reserved keys, or nullopt when the study had no [soil].
-[[nodiscard]] std::optional<std::vector<Layer>> layers_from_parameters(const Parameters& p);
-
-// --- Wavenumber-domain model --------------------------------------------------
 
 /// Surface flexibility in the Hankel domain per unit vertical load: vertical
 /// (zz) and radial (rz) displacement; xz is the vertical displacement for a

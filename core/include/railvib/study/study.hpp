@@ -9,11 +9,11 @@
 #include <string>
 #include <vector>
 
-#include <railvib/coupled/simulation_config.hpp>
 #include <railvib/host/plugin_loader.hpp>
 #include <railvib/irregularity/irregularity_config.hpp>
+#include <railvib/soil/soil_config.hpp>
 #include <railvib/study/document.hpp>
-#include <railvib/soil/layered_soil.hpp>
+#include <railvib/study/simulation_config.hpp>
 #include <railvib/track/track_config.hpp>
 #include <railvib/vehicle/vehicle_config.hpp>
 
@@ -44,7 +44,7 @@ struct Study {
   std::optional<vehicle::VehicleConfig> vehicle;  ///< [vehicle] (docs/vehicle.md)
   std::optional<soil::SoilConfig> soil;  ///< [soil]; its layers also reach the [foundation] plugin (soil::add_host_parameters)
   std::optional<irregularity::IrregularityConfig> irregularity;  ///< [irregularity]
-  std::optional<coupled::SimulationConfig> simulation;  ///< [simulation]
+  std::optional<SimulationConfig> simulation;  ///< [simulation]
   std::shared_ptr<const Foundation> foundation_model;  ///< made at load time (validates [foundation])
 
   [[nodiscard]] const std::filesystem::path& file() const { return document->file(); }
@@ -64,3 +64,7 @@ struct Study {
                                 const std::vector<std::string>& overrides = {});
 
 }  // namespace railvib
+
+// What a study runs (the adapters over the library), for the callers of
+// load_study that go on to run it.
+#include <railvib/study/simulation.hpp>

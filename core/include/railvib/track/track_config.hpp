@@ -1,9 +1,8 @@
 #pragma once
-// Track description as given in a study file ([track], DESIGN §4–5).
+// Track description ([track] of a study, DESIGN §4–5).
 // Rail and railpad values are per rail / per rail seat; the model condenses
 // both rails (2·E·I, 2·ρ·A, 2·k_p, 2·c_p). Sleeper and ballast values are per
 // sleeper.
-#include <railvib/study/document.hpp>
 
 namespace railvib::track {
 
@@ -34,8 +33,5 @@ struct TrackConfig {
   /// the rigid track beyond (see docs/track-model.md).
   int transition_sleepers = 10;
 };
-
-/// Reads [track] (and its sub-tables); every value is checked.
-TrackConfig read_track_config(const study::Table& track);
 
 }  // namespace railvib::track

@@ -8,11 +8,12 @@
 //
 // Positions x are along the train, +x forward (direction of travel), from
 // any reference (the Thalys preset: the leading power-car centre).
+#include <cstddef>
+#include <functional>
 #include <string>
 #include <vector>
 
 #include <railvib/core/error.hpp>
-#include <railvib/study/document.hpp>
 
 namespace railvib::vehicle {
 
@@ -64,15 +65,20 @@ struct Composition {
   [[nodiscard]] int wheelset_count() const;
 };
 
-/// Reads a composition from a table holding `bogie_types`, `carbodies`,
-/// `bogies` (arrays of tables) and an optional `name`; checks every value and
-/// every cross-reference (InputError at the offending key). `wheel_radius_m`
-/// is the clearance two wheelsets of different bogies must keep.
-[[nodiscard]] Composition read_composition(const study::Table& t, double wheel_radius_m);
-
-/// Checks a composition built in code (the same rules as read_composition);
-/// errors name the element's SourceLocation.
+/// Checks a composition built in code (the same rules as the study reader);
+/// errors name the element's SourceLocation. `wheel_radius_m` is the
+/// clearance two wheelsets of different bogies must keep.
 void validate(const Composition& c, double wheel_radius_m);
+
+enum class CompositionPart { bogie_type, carbody, bogie };
+/// Reports a breach: the part, its index, the key within it, the reason.
+/// Must throw.
+using CompositionFailure = std::function<void(CompositionPart, std::size_t index, const std::string& key, const std::string& reason)>;
+
+/// The structural rules on a composition whose scalar values are already
+/// checked: references, sharing, supports and overlaps. Shared by validate()
+/// and the study reader, which reports at its own keys.
+void check_structure(const Composition& c, double wheel_radius_m, const CompositionFailure& fail);
 
 /// The Thalys HST of the paper (DESIGN §4): power car, side carriage, six
 /// central carriages, side carriage, power car; 13 bogies of which 7 are

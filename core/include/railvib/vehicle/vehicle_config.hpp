@@ -6,7 +6,7 @@
 // or computed from the radii (hertz.hpp).
 #include <string>
 
-#include <railvib/study/document.hpp>
+#include <railvib/core/error.hpp>
 #include <railvib/vehicle/composition.hpp>
 #include <railvib/vehicle/hertz.hpp>
 
@@ -29,10 +29,5 @@ struct VehicleConfig {
   Composition composition;
   SourceLocation where;  ///< the [vehicle] table
 };
-
-/// Reads and checks [vehicle]. A composition file named by
-/// `composition_file` is resolved against the study's folder and read with
-/// its own file name in every error.
-[[nodiscard]] VehicleConfig read_vehicle_config(const study::Table& t, const study::Document& doc);
 
 }  // namespace railvib::vehicle

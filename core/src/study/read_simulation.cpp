@@ -1,10 +1,10 @@
-#include <railvib/coupled/simulation_config.hpp>
+#include <railvib/study/sections.hpp>
 
 #include <cmath>
 
-namespace railvib::coupled {
+namespace railvib::study {
 
-SimulationConfig read_simulation_config(const study::Table& t) {
+SimulationConfig read_simulation(const Table& t) {
   SimulationConfig c;
   c.integrator = t.string_or("integrator", c.integrator);
   c.where_integrator = t.where("integrator");
@@ -26,4 +26,4 @@ SimulationConfig read_simulation_config(const study::Table& t) {
   return c;
 }
 
-}  // namespace railvib::coupled
+}  // namespace railvib::study

@@ -13,9 +13,8 @@
 #include <string>
 
 #include <railvib/core/parameters.hpp>
-#include <railvib/study/document.hpp>
 
-namespace railvib::coupled {
+namespace railvib {
 
 struct SimulationConfig {
   std::string integrator = "newmark";
@@ -27,6 +26,4 @@ struct SimulationConfig {
   std::optional<double> duration_s;
 };
 
-[[nodiscard]] SimulationConfig read_simulation_config(const study::Table& t);
-
-}  // namespace railvib::coupled
+}  // namespace railvib

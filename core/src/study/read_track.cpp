@@ -1,9 +1,9 @@
-#include <railvib/track/track_config.hpp>
+#include <railvib/study/sections.hpp>
 
-namespace railvib::track {
+namespace railvib::study {
 
-TrackConfig read_track_config(const study::Table& t) {
-  TrackConfig c;
+track::TrackConfig read_track(const Table& t) {
+  track::TrackConfig c;
   const auto sleepers = t.integer("sleepers");
   if (sleepers < 3 || sleepers > 1000000) t.fail("sleepers", "must be between 3 and 1000000");
   c.sleepers = static_cast<int>(sleepers);
@@ -43,4 +43,4 @@ TrackConfig read_track_config(const study::Table& t) {
   return c;
 }
 
-}  // namespace railvib::track
+}  // namespace railvib::study

@@ -1,0 +1,33 @@
+#pragma once
+// One horizontal layer of a visco-elastic soil (DESIGN §3–4): thickness,
+// Young's modulus, Poisson's ratio, density and hysteretic damping ratio β
+// (complex Lamé moduli μ(1 + 2iβ), λ(1 + 2iβ)). A soil is a list of layers,
+// top to bottom; the last is the half-space (thickness 0).
+#include <string>
+#include <vector>
+
+#include <railvib/core/error.hpp>
+
+namespace railvib::soil {
+
+struct Layer {
+  double thickness_m = 0;
+  double E_pa = 0;
+  double nu = 0;
+  double rho_kg_m3 = 0;
+  double damping = 0;  ///< hysteretic damping ratio β
+
+  [[nodiscard]] double shear_modulus_pa() const { return E_pa / (2 * (1 + nu)); }
+  [[nodiscard]] double shear_speed_m_s() const;
+  [[nodiscard]] double pressure_speed_m_s() const;
+};
+
+/// Why layer i of n is not a valid layer ("" when it is): E > 0, −1 < ν < 0.5,
+/// ρ > 0, 0 ≤ β < 0.5, finite thickness > 0 except for the last (the
+/// half-space), whose thickness is ignored.
+[[nodiscard]] std::string layer_problem(const Layer& layer, std::size_t i, std::size_t n);
+
+/// Checks a layer list outside a study file (throws InputError at `where`).
+void check_layers(const std::vector<Layer>& layers, const SourceLocation& where, const std::string& key);
+
+}  // namespace railvib::soil
