@@ -11,6 +11,7 @@
 #include <railvib/vehicle/rigid_track.hpp>
 
 #include "support/cli_runner.hpp"
+#include "support/track_fixtures.hpp"
 
 using namespace railvib;
 using Catch::Matchers::Contains;
@@ -20,34 +21,8 @@ namespace {
 // One carriage (power-car data of the paper's Table 1) on a 60-sleeper
 // Mévergnies track on the CLM foundation.
 std::string study_text(const std::string& extra = "") {
-  return R"(format = 1
-title = "one carriage"
-[track]
-sleepers = 60
-spacing = 0.6
-elements_per_bay = 2
-transition_sleepers = 8
-[track.rail]
-E = 210e9
-I = 3055e-8
-rho = 7850
-A = 63.9e-4
-[track.railpad]
-k = 120e6
-c = 4e3
-[track.sleeper]
-mass = 150
-[track.ballast]
-k = 47e6
-c = 72e3
-[foundation]
-model = "clm"
-mass = 460
-k = 40e6
-c = 426e3
-k_coupling = 63e6
-c_coupling = -73e3
-[vehicle]
+  return "format = 1\ntitle = \"one carriage\"\n" + testing::mevergnies_track_toml(60, 8, false) + testing::mevergnies_clm_toml() +
+         R"([vehicle]
 model = "C"
 speed_kmh = 18
 hertz_constant = 1.0e11

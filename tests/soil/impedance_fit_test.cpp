@@ -15,39 +15,15 @@
 #include <railvib/study/study.hpp>
 #include <railvib/track/receptance.hpp>
 
+#include "support/track_fixtures.hpp"
+
 namespace {
 
 // 60 sleepers (36 m) instead of 160 keeps the test fast; the reference and
 // the candidates share the same track, so the comparison is like for like.
 std::string study_text(const std::string& foundation) {
-  return R"(format = 1
-[track]
-sleepers = 60
-spacing = 0.6
-transition_sleepers = 10
-[track.rail]
-E = 210e9
-I = 3055e-8
-rho = 7850
-A = 63.9e-4
-[track.railpad]
-k = 120e6
-c = 4e3
-[track.sleeper]
-mass = 150
-length = 2.6
-width = 0.3
-[track.ballast]
-k = 47e6
-c = 72e3
-[soil]
-layers = [
-  { thickness = 2.7, E = 129e6, nu = 0.3, rho = 1600, damping = 0.025 },
-  { thickness = 3.9, E = 227e6, nu = 0.3, rho = 2000, damping = 0.025 },
-  { E = 659e6, nu = 0.3, rho = 2000, damping = 0.025 },
-]
-[foundation]
-)" + foundation + "\n";
+  return "format = 1\n" + railvib::testing::mevergnies_track_toml(60) + "[soil]\n" + railvib::testing::mevergnies_soil_layers_toml() +
+         "[foundation]\n" + foundation + "\n";
 }
 
 std::vector<std::complex<double>> direct(const std::string& foundation, const std::vector<double>& f) {
