@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
 #include <string>
 
 #include <Eigen/Dense>
@@ -14,19 +13,19 @@ namespace railvib::analysis {
 namespace {
 
 void check_points(std::span<const double> d, std::span<const double> y, std::size_t min_points, const char* who) {
-  if (d.size() != y.size()) throw std::invalid_argument(std::string(who) + ": distances and values differ in number");
+  if (d.size() != y.size()) throw InputError("", std::string(who) + ": distances and values differ in number");
   if (d.size() < min_points) {
-    throw std::invalid_argument(std::string(who) + ": needs at least " + std::to_string(min_points) + " points (got " +
+    throw InputError("", std::string(who) + ": needs at least " + std::to_string(min_points) + " points (got " +
                                 std::to_string(d.size()) + ")");
   }
   for (std::size_t i = 0; i < d.size(); ++i) {
     if (!(d[i] > 0) || !(y[i] > 0) || !std::isfinite(d[i]) || !std::isfinite(y[i])) {
-      throw std::invalid_argument(std::string(who) + ": point " + std::to_string(i) + " needs d > 0 and y > 0 (got d = " +
+      throw InputError("", std::string(who) + ": point " + std::to_string(i) + " needs d > 0 and y > 0 (got d = " +
                                   std::to_string(d[i]) + ", y = " + std::to_string(y[i]) + ")");
     }
   }
   if (std::all_of(d.begin(), d.end(), [&](double v) { return v == d[0]; })) {
-    throw std::invalid_argument(std::string(who) + ": all points at the same distance");
+    throw InputError("", std::string(who) + ": all points at the same distance");
   }
 }
 

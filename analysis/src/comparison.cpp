@@ -2,7 +2,8 @@
 
 #include <cmath>
 #include <limits>
-#include <stdexcept>
+
+#include <railvib/core/error.hpp>
 
 namespace railvib::analysis {
 
@@ -10,13 +11,13 @@ PeakKind parse_peak_kind(const std::string& s) {
   if (s == "abs" || s == "max_abs") return PeakKind::max_abs;
   if (s == "max") return PeakKind::max;
   if (s == "min") return PeakKind::min;
-  throw std::invalid_argument("unknown peak kind '" + s + "' (use abs, max or min)");
+  throw InputError("", "unknown peak kind '" + s + "' (use abs, max or min)");
 }
 
 RelativeTo parse_relative_to(const std::string& s) {
   if (s == "peak" || s == "base_peak") return RelativeTo::base_peak;
   if (s == "instantaneous") return RelativeTo::instantaneous;
-  throw std::invalid_argument("unknown relative-difference normalisation '" + s + "' (use peak or instantaneous)");
+  throw InputError("", "unknown relative-difference normalisation '" + s + "' (use peak or instantaneous)");
 }
 
 namespace {
@@ -40,21 +41,21 @@ double peak_value(const std::vector<double>& x, std::size_t i, PeakKind kind) {
 
 Comparison compare_series(const std::vector<std::vector<double>>& series, const std::vector<std::string>& names,
                           double dt_s, const ComparisonOptions& options) {
-  if (series.size() < 2) throw std::invalid_argument("comparison: needs at least 2 series");
-  if (names.size() != series.size()) throw std::invalid_argument("comparison: one name per series");
-  if (options.base >= series.size()) throw std::invalid_argument("comparison: base index out of range");
+  if (series.size() < 2) throw InputError("", "comparison: needs at least 2 series");
+  if (names.size() != series.size()) throw InputError("", "comparison: one name per series");
+  if (options.base >= series.size()) throw InputError("", "comparison: base index out of range");
   const std::size_t n = series[0].size();
   for (std::size_t s = 0; s < series.size(); ++s) {
     if (series[s].size() != n) {
-      throw std::invalid_argument("comparison: series '" + names[s] + "' has " + std::to_string(series[s].size()) +
+      throw InputError("", "comparison: series '" + names[s] + "' has " + std::to_string(series[s].size()) +
                                   " samples, '" + names[0] + "' has " + std::to_string(n));
     }
   }
-  if (n < 2) throw std::invalid_argument("comparison: needs at least 2 samples");
+  if (n < 2) throw InputError("", "comparison: needs at least 2 samples");
   const auto& xb = series[options.base];
   const std::size_t ib = peak_index(xb, options.peak);
   const double pb = peak_value(xb, ib, options.peak);
-  if (pb == 0) throw std::invalid_argument("comparison: the base series '" + names[options.base] + "' has a zero peak");
+  if (pb == 0) throw InputError("", "comparison: the base series '" + names[options.base] + "' has a zero peak");
   const double apb = std::abs(pb);
 
   Comparison c;

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
-#include <stdexcept>
 
+#include <railvib/core/error.hpp>
 #include <railvib/analysis/fft.hpp>
 #include <railvib/analysis/metrics.hpp>
 
@@ -29,8 +29,8 @@ double kb_weighting_magnitude(double f_hz) {
 }
 
 std::vector<double> kb_weighted(std::span<const double> v_mm_s, double dt_s) {
-  if (v_mm_s.size() < 2) throw std::invalid_argument("KB weighting: need at least 2 samples");
-  if (!(dt_s > 0)) throw std::invalid_argument("KB weighting: time step must be > 0");
+  if (v_mm_s.size() < 2) throw InputError("", "KB weighting: need at least 2 samples");
+  if (!(dt_s > 0)) throw InputError("", "KB weighting: time step must be > 0");
   const std::size_t n = v_mm_s.size();
   const auto pad = std::max<std::size_t>(4096, static_cast<std::size_t>(std::ceil(2.0 / dt_s)));
   RealFft fft(next_fast_size(n + pad));
@@ -50,11 +50,11 @@ std::vector<double> kb_weighted(std::span<const double> v_mm_s, double dt_s) {
 }
 
 KbResult din4150_kb(std::span<const double> v_mm_s, double dt_s, const KbOptions& options) {
-  if (v_mm_s.size() < 2) throw std::invalid_argument("KB: need at least 2 samples");
-  if (!(dt_s > 0)) throw std::invalid_argument("KB: time step must be > 0");
-  if (!(options.tau_s > 0)) throw std::invalid_argument("KB: time constant must be > 0");
-  if (!(options.cycle_s > 0)) throw std::invalid_argument("KB: cycle length must be > 0");
-  if (!(options.threshold >= 0)) throw std::invalid_argument("KB: threshold must be >= 0");
+  if (v_mm_s.size() < 2) throw InputError("", "KB: need at least 2 samples");
+  if (!(dt_s > 0)) throw InputError("", "KB: time step must be > 0");
+  if (!(options.tau_s > 0)) throw InputError("", "KB: time constant must be > 0");
+  if (!(options.cycle_s > 0)) throw InputError("", "KB: cycle length must be > 0");
+  if (!(options.threshold >= 0)) throw InputError("", "KB: threshold must be >= 0");
   const std::size_t n = v_mm_s.size();
   // Padding: the weighting's memory (2 s) then the running mean's (40τ).
   RealFft fft(next_fast_size(n + detail::running_mean_padding(dt_s, options.tau_s, 2.0)));

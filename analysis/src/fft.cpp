@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <limits>
-#include <stdexcept>
+#include <new>
 #include <string>
 
 #include <fftw3.h>
+
+#include <railvib/core/error.hpp>
 
 namespace railvib::analysis {
 
@@ -56,7 +58,7 @@ PlanPtr make_plan(std::size_t n, bool forward) {
     p = forward ? fftw_plan_dft_r2c_1d(len, r, c, FFTW_ESTIMATE) : fftw_plan_dft_c2r_1d(len, c, r, FFTW_ESTIMATE);
   }
   fftw_free(r);
-  if (p == nullptr) throw std::runtime_error("FFTW: cannot plan a real transform of length " + std::to_string(n));
+  if (p == nullptr) throw NumericalError("FFTW: cannot plan a real transform of length " + std::to_string(n));
   return PlanPtr(new Plan{p}, [](Plan* q) {
     {
       std::lock_guard<std::mutex> lock(global().mutex);
@@ -114,7 +116,7 @@ struct RealFft::Impl {
 
   explicit Impl(std::size_t size) : n(size) {
     buf = fftw_alloc_real(2 * (n / 2 + 1));
-    if (buf == nullptr) throw std::runtime_error("FFTW: cannot allocate a buffer for length " + std::to_string(n));
+    if (buf == nullptr) throw std::bad_alloc();
   }
   ~Impl() { fftw_free(buf); }
   Impl(const Impl&) = delete;
@@ -124,9 +126,9 @@ struct RealFft::Impl {
 };
 
 RealFft::RealFft(std::size_t n) {
-  if (n == 0) throw std::invalid_argument("RealFft: length must be >= 1");
+  if (n == 0) throw InputError("", "RealFft: length must be >= 1");
   if (n > static_cast<std::size_t>(std::numeric_limits<int>::max())) {
-    throw std::invalid_argument("RealFft: length " + std::to_string(n) + " too large for FFTW's int interface");
+    throw InputError("", "RealFft: length " + std::to_string(n) + " too large for FFTW's int interface");
   }
   impl_ = std::make_unique<Impl>(n);
 }
@@ -153,8 +155,8 @@ void RealFft::inverse() {
 }
 
 void RealFft::forward(std::span<const double> x, std::span<std::complex<double>> X) {
-  if (x.size() > size()) throw std::invalid_argument("RealFft::forward: input longer than the transform length");
-  if (X.size() != bins()) throw std::invalid_argument("RealFft::forward: output must have n/2+1 bins");
+  if (x.size() > size()) throw InputError("", "RealFft::forward: input longer than the transform length");
+  if (X.size() != bins()) throw InputError("", "RealFft::forward: output must have n/2+1 bins");
   auto r = real_buffer();
   std::copy(x.begin(), x.end(), r.begin());
   std::fill(r.begin() + static_cast<std::ptrdiff_t>(x.size()), r.end(), 0.0);
@@ -170,8 +172,8 @@ std::vector<std::complex<double>> RealFft::forward(std::span<const double> x) {
 }
 
 void RealFft::inverse(std::span<const std::complex<double>> X, std::span<double> x) {
-  if (X.size() != bins()) throw std::invalid_argument("RealFft::inverse: input must have n/2+1 bins");
-  if (x.size() != size()) throw std::invalid_argument("RealFft::inverse: output must have n values");
+  if (X.size() != bins()) throw InputError("", "RealFft::inverse: input must have n/2+1 bins");
+  if (x.size() != size()) throw InputError("", "RealFft::inverse: output must have n values");
   auto c = complex_buffer();
   std::copy(X.begin(), X.end(), c.begin());
   inverse();
@@ -186,10 +188,10 @@ std::vector<double> RealFft::inverse(std::span<const std::complex<double>> X) {
 }
 
 FourierTransform fourier_transform(std::span<const double> x, double dt_s, std::size_t n_fft) {
-  if (x.empty()) throw std::invalid_argument("fourier_transform: empty signal");
-  if (!(dt_s > 0)) throw std::invalid_argument("fourier_transform: time step must be > 0");
+  if (x.empty()) throw InputError("", "fourier_transform: empty signal");
+  if (!(dt_s > 0)) throw InputError("", "fourier_transform: time step must be > 0");
   if (n_fft == 0) n_fft = x.size();
-  if (n_fft < x.size()) throw std::invalid_argument("fourier_transform: n_fft shorter than the signal");
+  if (n_fft < x.size()) throw InputError("", "fourier_transform: n_fft shorter than the signal");
   RealFft fft(n_fft);
   FourierTransform out;
   out.n_fft = n_fft;
@@ -201,7 +203,7 @@ FourierTransform fourier_transform(std::span<const double> x, double dt_s, std::
 
 std::vector<double> inverse_fourier_transform(const FourierTransform& X) {
   if (X.n_fft == 0 || X.values.size() != X.n_fft / 2 + 1) {
-    throw std::invalid_argument("inverse_fourier_transform: values must hold n_fft/2+1 bins");
+    throw InputError("", "inverse_fourier_transform: values must hold n_fft/2+1 bins");
   }
   RealFft fft(X.n_fft);
   std::vector<double> x = fft.inverse(X.values);

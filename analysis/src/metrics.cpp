@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <stdexcept>
 
+#include <railvib/core/error.hpp>
 #include <railvib/analysis/fft.hpp>
 
 #include "bandlimited.hpp"
@@ -12,28 +12,28 @@
 namespace railvib::analysis {
 
 double peak_abs(std::span<const double> x) {
-  if (x.empty()) throw std::invalid_argument("peak: empty signal");
+  if (x.empty()) throw InputError("", "peak: empty signal");
   double p = 0;
   for (double v : x) p = std::max(p, std::abs(v));
   return p;
 }
 
 double rms(std::span<const double> x) {
-  if (x.empty()) throw std::invalid_argument("rms: empty signal");
+  if (x.empty()) throw InputError("", "rms: empty signal");
   double s = 0;
   for (double v : x) s += v * v;
   return std::sqrt(s / static_cast<double>(x.size()));
 }
 
 double level_db(double value, double reference) {
-  if (!(reference > 0)) throw std::invalid_argument("level: reference must be > 0");
+  if (!(reference > 0)) throw InputError("", "level: reference must be > 0");
   if (value == 0) return -std::numeric_limits<double>::infinity();
   return 20.0 * std::log10(value / reference);
 }
 
 std::vector<double> running_rms(std::span<const double> x, double dt_s, double tau_s) {
-  if (!(dt_s > 0)) throw std::invalid_argument("running RMS: time step must be > 0");
-  if (!(tau_s > 0)) throw std::invalid_argument("running RMS: time constant must be > 0");
+  if (!(dt_s > 0)) throw InputError("", "running RMS: time step must be > 0");
+  if (!(tau_s > 0)) throw InputError("", "running RMS: time constant must be > 0");
   std::vector<double> r(x.size());
   if (x.empty()) return r;
   const double a = dt_s / tau_s;
@@ -64,8 +64,8 @@ std::vector<double> running_rms(std::span<const double> x, double dt_s, double t
 }
 
 std::vector<double> running_rms_bandlimited(std::span<const double> x, double dt_s, double tau_s) {
-  if (!(dt_s > 0)) throw std::invalid_argument("running RMS: time step must be > 0");
-  if (!(tau_s > 0)) throw std::invalid_argument("running RMS: time constant must be > 0");
+  if (!(dt_s > 0)) throw InputError("", "running RMS: time step must be > 0");
+  if (!(tau_s > 0)) throw InputError("", "running RMS: time constant must be > 0");
   if (x.empty()) return {};
   RealFft fft(next_fast_size(x.size() + detail::running_mean_padding(dt_s, tau_s, 0.0)));
   auto buf = fft.real_buffer();

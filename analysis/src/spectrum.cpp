@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
-#include <stdexcept>
 #include <string>
 
+#include <railvib/core/error.hpp>
 #include <railvib/analysis/fft.hpp>
 
 namespace railvib::analysis {
@@ -13,7 +13,7 @@ namespace railvib::analysis {
 Window parse_window(std::string_view name) {
   if (name == "rectangular" || name == "rect" || name == "none") return Window::rectangular;
   if (name == "hann" || name == "hanning") return Window::hann;
-  throw std::invalid_argument("unknown window '" + std::string(name) + "' (use rectangular or hann)");
+  throw InputError("", "unknown window '" + std::string(name) + "' (use rectangular or hann)");
 }
 
 std::string_view window_name(Window w) noexcept { return w == Window::hann ? "hann" : "rectangular"; }
@@ -37,11 +37,11 @@ WindowGains window_gains(Window w, std::size_t n) {
 namespace {
 
 void check_signal(std::span<const double> x, double dt_s, const char* who) {
-  if (x.size() < 2) throw std::invalid_argument(std::string(who) + ": need at least 2 samples");
-  if (!(dt_s > 0) || !std::isfinite(dt_s)) throw std::invalid_argument(std::string(who) + ": time step must be > 0");
+  if (x.size() < 2) throw InputError("", std::string(who) + ": need at least 2 samples");
+  if (!(dt_s > 0) || !std::isfinite(dt_s)) throw InputError("", std::string(who) + ": time step must be > 0");
   for (std::size_t i = 0; i < x.size(); ++i) {
     if (!std::isfinite(x[i])) {
-      throw std::invalid_argument(std::string(who) + ": sample " + std::to_string(i) + " is not finite");
+      throw InputError("", std::string(who) + ": sample " + std::to_string(i) + " is not finite");
     }
   }
 }
@@ -61,7 +61,7 @@ Spectrum spectrum(std::span<const double> x, double dt_s, const SpectrumOptions&
   check_signal(x, dt_s, "spectrum");
   const std::size_t n = x.size();
   const std::size_t m = options.n_fft == 0 ? n : options.n_fft;
-  if (m < n) throw std::invalid_argument("spectrum: n_fft (" + std::to_string(m) + ") shorter than the signal (" + std::to_string(n) + ")");
+  if (m < n) throw InputError("", "spectrum: n_fft (" + std::to_string(m) + ") shorter than the signal (" + std::to_string(n) + ")");
 
   RealFft fft(m);
   auto buf = fft.real_buffer();
@@ -105,12 +105,12 @@ Psd welch_psd(std::span<const double> x, double dt_s, const WelchOptions& option
   check_signal(x, dt_s, "welch_psd");
   const std::size_t n = x.size();
   const std::size_t l = options.segment == 0 ? std::min<std::size_t>(n, 4096) : options.segment;
-  if (l < 2) throw std::invalid_argument("welch_psd: segment must hold at least 2 samples");
+  if (l < 2) throw InputError("", "welch_psd: segment must hold at least 2 samples");
   if (l > n) {
-    throw std::invalid_argument("welch_psd: segment of " + std::to_string(l) + " samples longer than the signal (" +
+    throw InputError("", "welch_psd: segment of " + std::to_string(l) + " samples longer than the signal (" +
                                 std::to_string(n) + ")");
   }
-  if (!(options.overlap >= 0 && options.overlap < 1)) throw std::invalid_argument("welch_psd: overlap must be in [0, 1)");
+  if (!(options.overlap >= 0 && options.overlap < 1)) throw InputError("", "welch_psd: overlap must be in [0, 1)");
   const auto shared = static_cast<std::size_t>(std::lround(options.overlap * static_cast<double>(l)));
   const std::size_t step = std::max<std::size_t>(1, l - std::min(shared, l - 1));
   const auto w = window_coefficients(options.window, l);

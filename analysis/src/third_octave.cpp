@@ -6,7 +6,8 @@
 #include <limits>
 #include <numbers>
 #include <sstream>
-#include <stdexcept>
+
+#include <railvib/core/error.hpp>
 
 namespace railvib::analysis {
 
@@ -33,19 +34,19 @@ std::vector<double> levels(const std::vector<double>& rms, double reference) {
 }
 
 void check_bands(const std::vector<Band>& bands, double duration_s, double dt_s) {
-  if (bands.empty()) throw std::invalid_argument("third-octave: no band requested");
-  if (!(dt_s > 0)) throw std::invalid_argument("third-octave: time step must be > 0");
+  if (bands.empty()) throw InputError("", "third-octave: no band requested");
+  if (!(dt_s > 0)) throw InputError("", "third-octave: time step must be > 0");
   const Band& low = bands.front();
   const double needed = 1.0 / low.bandwidth_hz();
   if (duration_s * low.bandwidth_hz() < 1.0) {
-    throw std::invalid_argument("record of " + short_num(duration_s) + " s too short for the " + hz(low.nominal_hz) +
+    throw InputError("", "record of " + short_num(duration_s) + " s too short for the " + hz(low.nominal_hz) +
                                 " third-octave band (bandwidth " + hz(low.bandwidth_hz()) + "): needs at least " +
                                 short_num(needed) + " s (1/bandwidth); raise the lowest band or give a longer record");
   }
   const double nyquist = 0.5 / dt_s;
   const Band& high = bands.back();
   if (high.upper_hz > nyquist) {
-    throw std::invalid_argument("the " + hz(high.nominal_hz) + " third-octave band reaches " + hz(high.upper_hz) +
+    throw InputError("", "the " + hz(high.nominal_hz) + " third-octave band reaches " + hz(high.upper_hz) +
                                 ", above the Nyquist frequency " + hz(nyquist) +
                                 "; lower the highest band or sample faster");
   }
@@ -103,7 +104,7 @@ Band third_octave_band(int x) {
 
 std::vector<Band> third_octave_bands(double f_min_hz, double f_max_hz) {
   if (!(f_min_hz > 0) || !(f_max_hz >= f_min_hz) || !std::isfinite(f_max_hz)) {
-    throw std::invalid_argument("third-octave: need 0 < band min <= band max (got " + short_num(f_min_hz) + ", " +
+    throw InputError("", "third-octave: need 0 < band min <= band max (got " + short_num(f_min_hz) + ", " +
                                 short_num(f_max_hz) + ")");
   }
   const auto lo = static_cast<int>(std::lround(10.0 * std::log10(f_min_hz / 1000.0)));
@@ -114,7 +115,7 @@ std::vector<Band> third_octave_bands(double f_min_hz, double f_max_hz) {
 }
 
 BandLevels third_octave_from_spectrum(const Spectrum& s, const std::vector<Band>& bands, double reference) {
-  if (!(reference > 0)) throw std::invalid_argument("third-octave: level reference must be > 0");
+  if (!(reference > 0)) throw InputError("", "third-octave: level reference must be > 0");
   check_bands(bands, s.duration_s(), s.dt_s);
   BandLevels out;
   out.bands = bands;
@@ -142,8 +143,8 @@ BandLevels third_octave_from_spectrum(const Spectrum& s, const std::vector<Band>
 
 BandLevels third_octave_filter_bank(std::span<const double> x, double dt_s, const std::vector<Band>& bands,
                                     double reference) {
-  if (!(reference > 0)) throw std::invalid_argument("third-octave: level reference must be > 0");
-  if (x.size() < 2) throw std::invalid_argument("third-octave: need at least 2 samples");
+  if (!(reference > 0)) throw InputError("", "third-octave: level reference must be > 0");
+  if (x.size() < 2) throw InputError("", "third-octave: need at least 2 samples");
   check_bands(bands, static_cast<double>(x.size()) * dt_s, dt_s);
   BandLevels out;
   out.bands = bands;

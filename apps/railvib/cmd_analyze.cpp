@@ -9,7 +9,6 @@
 #include <iostream>
 #include <map>
 #include <sstream>
-#include <stdexcept>
 
 #include <railvib/analysis/attenuation.hpp>
 #include <railvib/analysis/comparison.hpp>
@@ -84,13 +83,14 @@ double parse_double(const std::string& s, const std::string& option) {
   return v;
 }
 
-// Library functions report domain problems as std::invalid_argument; for the
-// user they are errors in this file's column.
+// Library functions report bad arguments as InputErrors without a location;
+// for the user they are errors in this file's column.
 template <class F>
 auto in_column(const an::TimeSeries& s, F&& f) -> decltype(f()) {
   try {
     return f();
-  } catch (const std::invalid_argument& e) {
+  } catch (const InputError& e) {
+    if (!e.where().empty()) throw;
     throw InputError({s.file.string(), 0, 0}, s.name, e.what());
   }
 }
@@ -123,7 +123,7 @@ void plot(io::OutputDir& out, const std::string& name, const std::string& script
   {
     std::ofstream gp(out.file(name + ".gp"));
     gp << script;
-    if (!gp) throw std::runtime_error("cannot write " + name + ".gp");
+    if (!gp) throw InputError({out.file(name + ".gp").string(), 0, 0}, "", "cannot write this file");
   }
   std::string why;
   if (!io::run_gnuplot(out.file(name + ".gp"), out.staging(), why)) {
@@ -448,7 +448,7 @@ int run_analyze(int argc, char** argv) {
     (void)an::parse_window(a.window);
     (void)an::parse_peak_kind(a.peak);
     (void)an::parse_relative_to(a.relative);
-  } catch (const std::invalid_argument& e) {
+  } catch (const InputError& e) {
     throw po::error(e.what());
   }
   const Unit u = unit_of(a);

@@ -121,7 +121,7 @@ int run_freefield(int argc, char** argv) {
         const auto fit = analysis::fit_power_law(sc.receivers_m, *y);
         csv.row(name, {fit.A, fit.n, fit.r2});
         std::cout << "  " << name << " ~ d^-" << fit.n << " (r2 " << fit.r2 << ")\n";
-      } catch (const std::invalid_argument& e) {
+      } catch (const InputError& e) {
         std::cerr << "railvib freefield: warning: no attenuation fit for " << name << ": " << e.what() << "\n";
       }
     }

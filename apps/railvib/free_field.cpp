@@ -56,8 +56,8 @@ FreeFieldResult free_field_velocity(const soil::GroundForces& forces, const std:
                                     const std::vector<double>& receivers, const FreeFieldOptions& o) {
   const std::size_t N = forces.time_s.size();
   const double dt = forces.dt_s();
-  if (N < 2 || !(dt > 0)) throw std::invalid_argument("free field: needs at least two uniform samples");
-  if (receivers.empty()) throw std::invalid_argument("free field: no receivers");
+  if (N < 2 || !(dt > 0)) throw InputError("", "free field: needs at least two uniform samples");
+  if (receivers.empty()) throw InputError("", "free field: no receivers");
   const double f_max = std::min(o.f_max_hz, 0.5 / dt);
   const std::size_t n_fft = even_fast_size(N + static_cast<std::size_t>(std::ceil(o.impulse_s / dt)));
   const double df = 1.0 / (static_cast<double>(n_fft) * dt);

@@ -102,8 +102,8 @@ TEST_CASE("Bornitz fit recovers A, n and alpha of noisy data within their standa
 }
 
 TEST_CASE("fits refuse unusable points", "[attenuation]") {
-  CHECK_THROWS_AS(fit_power_law(std::vector<double>{1, 2}, std::vector<double>{1, 2}), std::invalid_argument);
-  CHECK_THROWS_AS(fit_power_law(std::vector<double>{1, 2, 3}, std::vector<double>{1, -2, 3}), std::invalid_argument);
-  CHECK_THROWS_AS(fit_power_law(std::vector<double>{2, 2, 2}, std::vector<double>{1, 2, 3}), std::invalid_argument);
-  CHECK_THROWS_AS(fit_bornitz(std::vector<double>{1, 2, 3}, std::vector<double>{3, 2, 1}), std::invalid_argument);
+  CHECK_THROWS_AS(fit_power_law(std::vector<double>{1, 2}, std::vector<double>{1, 2}), railvib::InputError);
+  CHECK_THROWS_AS(fit_power_law(std::vector<double>{1, 2, 3}, std::vector<double>{1, -2, 3}), railvib::InputError);
+  CHECK_THROWS_AS(fit_power_law(std::vector<double>{2, 2, 2}, std::vector<double>{1, 2, 3}), railvib::InputError);
+  CHECK_THROWS_AS(fit_bornitz(std::vector<double>{1, 2, 3}, std::vector<double>{3, 2, 1}), railvib::InputError);
 }

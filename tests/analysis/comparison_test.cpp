@@ -72,10 +72,10 @@ TEST_CASE("instantaneous differences are undefined where the base crosses zero",
 
 TEST_CASE("comparison inputs are checked", "[comparison]") {
   const std::vector<double> a(10, 1.0), b(11, 1.0), z(10, 0.0);
-  CHECK_THROWS_AS(compare_series({a}, {"a"}, 1e-3), std::invalid_argument);
-  CHECK_THROWS_AS(compare_series({a, b}, {"a", "b"}, 1e-3), std::invalid_argument);
-  CHECK_THROWS_AS(compare_series({z, a}, {"z", "a"}, 1e-3), std::invalid_argument);
+  CHECK_THROWS_AS(compare_series({a}, {"a"}, 1e-3), railvib::InputError);
+  CHECK_THROWS_AS(compare_series({a, b}, {"a", "b"}, 1e-3), railvib::InputError);
+  CHECK_THROWS_AS(compare_series({z, a}, {"z", "a"}, 1e-3), railvib::InputError);
   ComparisonOptions o;
   o.base = 5;
-  CHECK_THROWS_AS(compare_series({a, a}, {"a", "b"}, 1e-3, o), std::invalid_argument);
+  CHECK_THROWS_AS(compare_series({a, a}, {"a", "b"}, 1e-3, o), railvib::InputError);
 }

@@ -104,5 +104,5 @@ TEST_CASE("next_fast_size", "[fft]") {
     CHECK(r == 1);
     CHECK(m >= n);
   }
-  CHECK_THROWS_AS(RealFft(0), std::invalid_argument);
+  CHECK_THROWS_AS(RealFft(0), railvib::InputError);
 }

@@ -20,8 +20,8 @@ TEST_CASE("PPV, RMS and levels", "[metrics]") {
   CHECK(velocity_level_vdb(2.54e-8) == Approx(0.0).margin(1e-13));
   CHECK(velocity_level_vdb(2.54e-6) == Approx(40.0).epsilon(1e-14));
   CHECK(std::isinf(level_db(0.0, 1.0)));
-  CHECK_THROWS_AS(level_db(1.0, 0.0), std::invalid_argument);
-  CHECK_THROWS_AS(ppv(std::vector<double>{}), std::invalid_argument);
+  CHECK_THROWS_AS(level_db(1.0, 0.0), railvib::InputError);
+  CHECK_THROWS_AS(ppv(std::vector<double>{}), railvib::InputError);
 }
 
 TEST_CASE("running RMS integrates the definition exactly for piecewise-linear x^2", "[metrics]") {
@@ -43,7 +43,7 @@ TEST_CASE("running RMS integrates the definition exactly for piecewise-linear x^
       CHECK(rr[i] * rr[i] == Approx(t + tau * std::expm1(-t / tau)).epsilon(1e-12));
     }
   }
-  CHECK_THROWS_AS(running_rms(std::vector<double>(3, 1.0), 1e-3, 0.0), std::invalid_argument);
+  CHECK_THROWS_AS(running_rms(std::vector<double>(3, 1.0), 1e-3, 0.0), railvib::InputError);
 }
 
 TEST_CASE("band-limited running RMS of a sine matches the closed form", "[metrics]") {

@@ -105,14 +105,14 @@ TEST_CASE("Welch PSD: Parseval for one rectangular segment, white-noise level", 
 
 TEST_CASE("spectrum options are checked", "[spectrum]") {
   const std::vector<double> x(100, 1.0);
-  CHECK_THROWS_AS(spectrum(std::vector<double>{1.0}, 1e-3), std::invalid_argument);
-  CHECK_THROWS_AS(spectrum(x, 0.0), std::invalid_argument);
+  CHECK_THROWS_AS(spectrum(std::vector<double>{1.0}, 1e-3), railvib::InputError);
+  CHECK_THROWS_AS(spectrum(x, 0.0), railvib::InputError);
   SpectrumOptions o;
   o.n_fft = 50;
-  CHECK_THROWS_AS(spectrum(x, 1e-3, o), std::invalid_argument);
+  CHECK_THROWS_AS(spectrum(x, 1e-3, o), railvib::InputError);
   WelchOptions w;
   w.segment = 200;
-  CHECK_THROWS_AS(welch_psd(x, 1e-3, w), std::invalid_argument);
-  CHECK_THROWS_AS(parse_window("blackman"), std::invalid_argument);
+  CHECK_THROWS_AS(welch_psd(x, 1e-3, w), railvib::InputError);
+  CHECK_THROWS_AS(parse_window("blackman"), railvib::InputError);
   CHECK(parse_window("hann") == Window::hann);
 }

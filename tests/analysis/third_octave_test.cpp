@@ -47,7 +47,7 @@ TEST_CASE("band table: exact mid-bands, tiling edges, nominal labels", "[third-o
   CHECK(bands.front().centre_hz == Approx(1.0).epsilon(1e-15));
   CHECK(bands.back().centre_hz == Approx(251.18864315095801).epsilon(1e-14));
   CHECK(third_octave_bands(4, 80).size() == 14);
-  CHECK_THROWS_AS(third_octave_bands(0, 10), std::invalid_argument);
+  CHECK_THROWS_AS(third_octave_bands(0, 10), railvib::InputError);
 }
 
 TEST_CASE("a pure tone's energy falls in its band", "[third-octave]") {
@@ -147,10 +147,10 @@ TEST_CASE("a record too short for the lowest band, or a band above Nyquist, is r
   try {
     (void)third_octave_from_spectrum(spectrum(x, 1e-3), bands, 1.0);
     FAIL("no exception");
-  } catch (const std::invalid_argument& e) {
+  } catch (const railvib::InputError& e) {
     CHECK_THAT(e.what(), Catch::Contains("too short") && Catch::Contains("1 Hz"));
   }
-  CHECK_THROWS_AS(third_octave_filter_bank(x, 1e-3, bands, 1.0), std::invalid_argument);
+  CHECK_THROWS_AS(third_octave_filter_bank(x, 1e-3, bands, 1.0), railvib::InputError);
   CHECK_NOTHROW(third_octave_from_spectrum(spectrum(x, 1e-3), third_octave_bands(4, 250), 1.0));
   // 250 Hz band reaches 281.8 Hz: needs f_s > 563.7 Hz.
   const auto slow = tone(5000, 1.0 / 500, 10, 1);

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <charconv>
 #include <sstream>
-#include <stdexcept>
 #include <system_error>
 
 #include <railvib/core/error.hpp>
@@ -19,7 +18,7 @@ std::string format_number(double v) {
 
 CsvWriter::CsvWriter(const std::filesystem::path& file, const std::vector<std::string>& header)
     : file_(file), out_(file), columns_(header.size()) {
-  if (!out_) throw std::runtime_error("cannot write '" + file.string() + "'");
+  if (!out_) throw InputError({file.string(), 0, 0}, "", "cannot write this file");
   for (std::size_t i = 0; i < header.size(); ++i) out_ << (i ? "," : "") << header[i];
   out_ << '\n';
 }
@@ -46,7 +45,7 @@ void CsvWriter::row(const std::string& first, const std::vector<double>& rest) {
 
 void CsvWriter::close() {
   out_.flush();
-  if (!out_) throw std::runtime_error("write to '" + file_.string() + "' failed");
+  if (!out_) throw InputError({file_.string(), 0, 0}, "", "writing this file failed (disk full?)");
   out_.close();
 }
 

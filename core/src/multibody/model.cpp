@@ -3,14 +3,13 @@
 
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
 
 #include <Eigen/Eigenvalues>
 
 namespace railvib::multibody {
 
 namespace {
-[[noreturn]] void bad(const std::string& what) { throw std::invalid_argument("multibody model: " + what); }
+[[noreturn]] void bad(const std::string& what) { throw InputError("multibody::ModelBuilder", what); }
 }  // namespace
 
 int Model::body_index(const std::string& name) const {

@@ -1,8 +1,8 @@
 #include <railvib/soil/abaqus_loads.hpp>
 
 #include <fstream>
-#include <stdexcept>
 
+#include <railvib/core/error.hpp>
 #include <railvib/io/csv.hpp>
 
 namespace railvib::soil {
@@ -27,7 +27,7 @@ void write_abaqus_loads(const GroundForces& f, const std::filesystem::path& file
     out << "*CLOAD, AMPLITUDE=" << name << "\n" << name << ", 3, -1.\n";
   }
   out.flush();
-  if (!out) throw std::runtime_error("write to '" + file.string() + "' failed");
+  if (!out) throw InputError({file.string(), 0, 0}, "", "writing this file failed (disk full?)");
 }
 
 }  // namespace railvib::soil

@@ -2,8 +2,8 @@
 
 #include <fstream>
 #include <sstream>
-#include <stdexcept>
 
+#include <railvib/core/error.hpp>
 #include <railvib/io/csv.hpp>
 
 namespace railvib::soil {
@@ -44,7 +44,7 @@ void write_clm_fit(const ClmFit& f, const std::filesystem::path& csv_path, const
     << "k_coupling = " << io::format_number(p.k_coupling_n_m) << "\n"
     << "c_coupling = " << io::format_number(p.c_coupling_ns_m) << "\n";
   t.flush();
-  if (!t) throw std::runtime_error("write to '" + toml_path.string() + "' failed");
+  if (!t) throw InputError({toml_path.string(), 0, 0}, "", "writing this file failed (disk full?)");
 }
 
 }  // namespace railvib::soil

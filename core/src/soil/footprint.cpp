@@ -3,7 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
-#include <stdexcept>
+
+#include <railvib/core/error.hpp>
 
 namespace railvib::soil {
 
@@ -15,7 +16,7 @@ struct Cells {
 };
 
 Cells tile(const Footprint& f) {
-  if (!(f.length_m > 0) || !(f.width_m > 0)) throw std::invalid_argument("footprint: length and width must be > 0");
+  if (!(f.length_m > 0) || !(f.width_m > 0)) throw InputError("", "footprint: length and width must be > 0");
   Cells c;
   const double side = std::min(f.length_m, f.width_m);
   c.nx = std::max(1, static_cast<int>(std::lround(f.width_m / side)));
@@ -30,7 +31,7 @@ Cells tile(const Footprint& f) {
 
 std::vector<Complex> footprint_flexibility(const LayeredSoil& soil, const Footprint& fp, double spacing, int count,
                                            double tolerance) {
-  if (count < 1) throw std::invalid_argument("footprint_flexibility: count must be >= 1");
+  if (count < 1) throw InputError("", "footprint_flexibility: count must be >= 1");
   const Cells c = tile(fp);
   // Cell pairs only differ by their offsets (δi, δj); weight each offset by
   // how many pairs share it.
@@ -100,7 +101,7 @@ std::vector<Complex> footprint_to_points_table(const LayeredSoil& soil, const Fo
     }
   }
   const auto [lo, hi] = std::minmax_element(radii.begin(), radii.end());
-  if (!(*lo > 0)) throw std::invalid_argument("footprint_to_points_table: a point coincides with a load centre");
+  if (!(*lo > 0)) throw InputError("", "footprint_to_points_table: a point coincides with a load centre");
   const double lambda = 2 * std::numbers::pi / soil.max_shear_wavenumber();
   double dr = std::min(lambda / 20, std::max(*hi - *lo, 1e-3) / 16);
   dr = std::min(dr, 0.05 * *lo);  // the static 1/r part near the source

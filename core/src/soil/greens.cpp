@@ -4,8 +4,9 @@
 #include <cmath>
 #include <exception>
 #include <numbers>
-#include <stdexcept>
 #include <thread>
+
+#include <railvib/core/error.hpp>
 
 #include "bessel.hpp"
 #include "quadrature.hpp"
@@ -89,13 +90,13 @@ SurfaceResponse surface_response(const LayeredSoil& soil, const Source& source, 
                                  bool radial, double tolerance) {
   const bool disc = source.shape != LoadShape::point;
   const double a = source.radius_m;
-  if (disc && !(a > 0)) throw std::invalid_argument("surface_response: disc radius must be > 0");
-  if (!(tolerance > 0)) throw std::invalid_argument("surface_response: tolerance must be > 0");
+  if (disc && !(a > 0)) throw InputError("", "surface_response: disc radius must be > 0");
+  if (!(tolerance > 0)) throw InputError("", "surface_response: tolerance must be > 0");
   if (radial && source.shape == LoadShape::disc_mean)
-    throw std::invalid_argument("surface_response: no radial component for a disc-to-disc mean");
+    throw InputError("", "surface_response: no radial component for a disc-to-disc mean");
   for (double r : radii) {
     if (!(r >= 0) || !std::isfinite(r) || (source.shape == LoadShape::point && r == 0))
-      throw std::invalid_argument("surface_response: distances must be > 0 for a point load, >= 0 for a disc");
+      throw InputError("", "surface_response: distances must be > 0 for a point load, >= 0 for a disc");
   }
   SurfaceResponse out;
   out.uz.assign(radii.size(), 0.0);
@@ -202,10 +203,10 @@ SurfaceResponse surface_response(const LayeredSoil& soil, const Source& source, 
 
 std::vector<Complex> surface_response_grid(const LayeredSoil& soil, const Source& source, double r0, double dr,
                                            std::size_t count, double tolerance) {
-  if (source.shape == LoadShape::disc_mean) throw std::invalid_argument("surface_response_grid: point or disc loads only");
-  if (!(r0 > 0) || !(dr > 0) || count == 0) throw std::invalid_argument("surface_response_grid: needs r0 > 0, dr > 0, count > 0");
+  if (source.shape == LoadShape::disc_mean) throw InputError("", "surface_response_grid: point or disc loads only");
+  if (!(r0 > 0) || !(dr > 0) || count == 0) throw InputError("", "surface_response_grid: needs r0 > 0, dr > 0, count > 0");
   const double a = source.radius_m;
-  if (source.shape == LoadShape::disc && !(a > 0)) throw std::invalid_argument("surface_response_grid: disc radius must be > 0");
+  if (source.shape == LoadShape::disc && !(a > 0)) throw InputError("", "surface_response_grid: disc radius must be > 0");
   const double ks = soil.max_shear_wavenumber();
   const double h = soil.top_thickness_m();
   const double k_c = std::max(2 * ks, h > 0 ? 8 / h : 0.0);

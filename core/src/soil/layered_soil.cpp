@@ -3,9 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
-#include <stdexcept>
 
 #include <Eigen/Dense>
+
+#include <railvib/core/error.hpp>
 
 namespace railvib::soil {
 
@@ -23,11 +24,11 @@ using M4 = Eigen::Matrix4cd;
 }  // namespace
 
 LayeredSoil::LayeredSoil(const std::vector<Layer>& layers, double omega) : omega_(omega) {
-  if (layers.empty()) throw std::invalid_argument("LayeredSoil: no layers");
-  if (!(omega > 0) || !std::isfinite(omega)) throw std::invalid_argument("LayeredSoil: omega must be > 0");
+  if (layers.empty()) throw InputError("", "LayeredSoil: no layers");
+  if (!(omega > 0) || !std::isfinite(omega)) throw InputError("", "LayeredSoil: omega must be > 0");
   for (std::size_t i = 0; i < layers.size(); ++i) {
     const std::string r = layer_problem(layers[i], i, layers.size());
-    if (!r.empty()) throw std::invalid_argument("LayeredSoil: " + r);
+    if (!r.empty()) throw InputError("", "LayeredSoil: " + r);
   }
   for (std::size_t i = 0; i < layers.size(); ++i) {
     const Layer& l = layers[i];

@@ -17,6 +17,8 @@
 #include <optional>
 #include <span>
 
+#include <railvib/core/error.hpp>
+
 namespace railvib::analysis {
 
 struct PowerLawFit {
@@ -31,7 +33,7 @@ struct PowerLawFit {
 };
 
 /// Fits y = A·d^{−n}. Needs at least 3 points with d > 0, y > 0 and two
-/// distinct d; throws std::invalid_argument otherwise.
+/// distinct d; throws InputError otherwise.
 [[nodiscard]] PowerLawFit fit_power_law(std::span<const double> d_m, std::span<const double> y);
 
 enum class Residuals { absolute, relative };
@@ -55,7 +57,7 @@ struct BornitzFit {
 };
 
 /// Fits the Bornitz form. Needs more points than free parameters, d > 0 and
-/// y > 0; throws std::invalid_argument otherwise, NumericalError if the
+/// y > 0; throws InputError otherwise, NumericalError if the
 /// Jacobian is rank-deficient at the optimum.
 [[nodiscard]] BornitzFit fit_bornitz(std::span<const double> d_m, std::span<const double> y,
                                      const BornitzOptions& options = {});

@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include <railvib/core/error.hpp>
 #include <railvib/analysis/spectrum.hpp>
 
 namespace railvib::analysis {
@@ -48,7 +49,7 @@ struct Comparison {
 };
 
 /// Compares series (all the same length ≥ 2, sampled at Δt) named `names`.
-/// Throws std::invalid_argument for fewer than 2 series, unequal lengths, a
+/// Throws InputError for fewer than 2 series, unequal lengths, a
 /// base out of range or a base whose peak is 0.
 [[nodiscard]] Comparison compare_series(const std::vector<std::vector<double>>& series,
                                         const std::vector<std::string>& names, double dt_s,

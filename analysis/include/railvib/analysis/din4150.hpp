@@ -45,6 +45,8 @@
 #include <span>
 #include <vector>
 
+#include <railvib/core/error.hpp>
+
 namespace railvib::analysis {
 
 inline constexpr double kKbCornerHz = 5.6;
@@ -58,7 +60,7 @@ inline constexpr double kKbThreshold = 0.1;
 [[nodiscard]] double kb_weighting_magnitude(double f_hz);
 
 /// KB(t): the KB-weighted velocity of v (mm/s), same length and sampling.
-/// Throws std::invalid_argument for fewer than 2 samples or Δt ≤ 0.
+/// Throws InputError for fewer than 2 samples or Δt ≤ 0.
 [[nodiscard]] std::vector<double> kb_weighted(std::span<const double> v_mm_s, double dt_s);
 
 struct KbOptions {

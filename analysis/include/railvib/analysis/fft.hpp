@@ -35,6 +35,8 @@
 #include <span>
 #include <vector>
 
+#include <railvib/core/error.hpp>
+
 namespace railvib::analysis {
 
 /// The mutex under which railvib makes and destroys every FFTW plan.
@@ -49,7 +51,7 @@ namespace railvib::analysis {
 class RealFft {
  public:
   /// Buffers for real length n ≥ 1 (plans are fetched on first use). Throws
-  /// std::invalid_argument for n = 0, std::runtime_error if FFTW cannot
+  /// InputError for n = 0, NumericalError if FFTW cannot
   /// allocate or plan.
   explicit RealFft(std::size_t n);
   ~RealFft();
@@ -98,7 +100,7 @@ struct FourierTransform {
 
 /// X(f_k) = Δt·Σ x_n e^{−i2πf_k nΔt} of the samples x_n = x(nΔt). n_fft = 0
 /// uses x.size(); a larger n_fft zero-pads (finer frequency grid, same
-/// transform). Throws std::invalid_argument for an empty x, Δt ≤ 0 or
+/// transform). Throws InputError for an empty x, Δt ≤ 0 or
 /// n_fft < x.size().
 [[nodiscard]] FourierTransform fourier_transform(std::span<const double> x, double dt_s, std::size_t n_fft = 0);
 

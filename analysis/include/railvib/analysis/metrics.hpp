@@ -20,16 +20,18 @@
 #include <span>
 #include <vector>
 
+#include <railvib/core/error.hpp>
+
 namespace railvib::analysis {
 
 inline constexpr double kVelocityReference_m_s = 1e-9;   ///< ISO 1683 reference velocity
 inline constexpr double kVdbReference_m_s = 2.54e-8;      ///< 1 micro-inch per second (VdB)
 
-/// max |x_n|; throws std::invalid_argument for an empty signal.
+/// max |x_n|; throws InputError for an empty signal.
 [[nodiscard]] double peak_abs(std::span<const double> x);
 /// Peak particle velocity: peak_abs of a velocity record.
 [[nodiscard]] inline double ppv(std::span<const double> v) { return peak_abs(v); }
-/// √((1/N)Σx_n²); throws std::invalid_argument for an empty signal.
+/// √((1/N)Σx_n²); throws InputError for an empty signal.
 [[nodiscard]] double rms(std::span<const double> x);
 /// 20·log10(value/reference), −inf for value = 0; reference > 0 in the value's units.
 [[nodiscard]] double level_db(double value, double reference);
@@ -39,7 +41,7 @@ inline constexpr double kVdbReference_m_s = 2.54e-8;      ///< 1 micro-inch per 
 [[nodiscard]] inline double velocity_level_vdb(double v_rms_m_s) { return level_db(v_rms_m_s, kVdbReference_m_s); }
 
 /// Exponential running RMS r_n (input units) with time constant τ > 0 (see
-/// above). Throws std::invalid_argument for Δt ≤ 0 or τ ≤ 0.
+/// above). Throws InputError for Δt ≤ 0 or τ ≤ 0.
 [[nodiscard]] std::vector<double> running_rms(std::span<const double> x, double dt_s, double tau_s);
 /// The same running RMS, exact for the band-limited signal (FFT based, see above).
 [[nodiscard]] std::vector<double> running_rms_bandlimited(std::span<const double> x, double dt_s, double tau_s);

@@ -28,11 +28,13 @@
 #include <string_view>
 #include <vector>
 
+#include <railvib/core/error.hpp>
+
 namespace railvib::analysis {
 
 enum class Window { rectangular, hann };
 
-/// "rectangular" (or "rect", "none") and "hann"; throws std::invalid_argument otherwise.
+/// "rectangular" (or "rect", "none") and "hann"; throws InputError otherwise.
 [[nodiscard]] Window parse_window(std::string_view name);
 [[nodiscard]] std::string_view window_name(Window w) noexcept;
 
@@ -68,7 +70,7 @@ struct Spectrum {
   [[nodiscard]] double duration_s() const noexcept { return static_cast<double>(n_samples) * dt_s; }
 };
 
-/// Spectrum of x sampled at Δt. Throws std::invalid_argument for fewer than
+/// Spectrum of x sampled at Δt. Throws InputError for fewer than
 /// 2 samples, Δt ≤ 0, n_fft < N or a non-finite sample.
 [[nodiscard]] Spectrum spectrum(std::span<const double> x, double dt_s, const SpectrumOptions& options = {});
 
@@ -89,7 +91,7 @@ struct Psd {
 
 /// Welch's averaged modified periodogram (Welch 1967). Segments start at
 /// multiples of L − round(overlap·L); trailing samples that do not fill a
-/// segment are not used. Throws std::invalid_argument for L > N or bad options.
+/// segment are not used. Throws InputError for L > N or bad options.
 [[nodiscard]] Psd welch_psd(std::span<const double> x, double dt_s, const WelchOptions& options = {});
 
 }  // namespace railvib::analysis

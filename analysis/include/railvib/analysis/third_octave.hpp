@@ -24,6 +24,7 @@
 #include <span>
 #include <vector>
 
+#include <railvib/core/error.hpp>
 #include <railvib/analysis/spectrum.hpp>
 
 namespace railvib::analysis {
@@ -42,7 +43,7 @@ struct Band {
 [[nodiscard]] Band third_octave_band(int x);
 
 /// The bands from the one whose mid-band is nearest (on a log axis) to
-/// f_min_hz to the one nearest f_max_hz. Throws std::invalid_argument for
+/// f_min_hz to the one nearest f_max_hz. Throws InputError for
 /// f_min ≤ 0 or f_max < f_min.
 [[nodiscard]] std::vector<Band> third_octave_bands(double f_min_hz = 1.0, double f_max_hz = 250.0);
 
@@ -53,13 +54,13 @@ struct BandLevels {
   double reference = 1;
 };
 
-/// Band RMS from a spectrum's power bins. Throws std::invalid_argument when
+/// Band RMS from a spectrum's power bins. Throws InputError when
 /// the record is too short for the lowest band (T·B < 1) or the highest band
 /// reaches above Nyquist.
 [[nodiscard]] BandLevels third_octave_from_spectrum(const Spectrum& s, const std::vector<Band>& bands, double reference);
 
 /// Same bands through the Butterworth filter bank in the time domain.
-/// Throws std::invalid_argument as above.
+/// Throws InputError as above.
 [[nodiscard]] BandLevels third_octave_filter_bank(std::span<const double> x, double dt_s, const std::vector<Band>& bands,
                                                   double reference);
 

@@ -1,9 +1,28 @@
 #pragma once
-// Errors and invariants. Two kinds of failure, kept apart as in Drake:
-//  - a user error (bad study file, bad option, missing plugin, a NaN in a run)
-//    is thrown as an exception carrying where it came from, for a clear
-//    message and a non-zero exit;
-//  - a broken internal invariant is a bug: RAILVIB_ASSERT aborts loudly.
+// Errors and invariants (DESIGN §2). Everything that can go wrong in railvib
+// falls in one of four kinds, each with its own type; nothing else leaves the
+// library (std::bad_alloc aside):
+//
+//  - InputError: the caller's input is wrong, and fixing the input fixes it.
+//    A study file (file:line:column, the dotted key, the reason), a
+//    command-line option, a CSV (file, line, column name), or a struct or
+//    argument given in code: then the location is empty and the key names the
+//    struct and field ("TrackConfig.sleepers") or the argument. An output
+//    folder that cannot be written is an input error on that path.
+//  - NumericalError: a computation failed on valid input (a singular matrix,
+//    a non-finite value in a run, Newton iterations that do not converge, a
+//    fit without a solution). The message says when and where (the time, the
+//    DOF, element or frequency) so that the user can change the model or the
+//    numerical settings.
+//  - PluginError: a plugin could not be found or loaded, or broke its
+//    contract (another ABI, the wrong kind, a throw that is not an
+//    InputError, no object made). The message names the plugin and its path.
+//  - RAILVIB_ASSERT: an internal invariant that only a bug in railvib can
+//    break. It aborts with the file and line. It is never the answer to
+//    something a caller can pass: those are InputErrors.
+//
+// The three exception types derive from railvib::Error, so a caller can catch
+// everything railvib throws in one place and still tell the kinds apart.
 #include <cstdio>
 #include <cstdlib>
 #include <stdexcept>
@@ -17,12 +36,14 @@
 namespace railvib {
 
 /// Where a value came from: a file with line and column (1-based), or a
-/// pseudo-source such as "--set track.sleepers" (line 0).
+/// pseudo-source such as "--set track.sleepers" (line 0). Empty for values
+/// given in code.
 struct SourceLocation {
   std::string file;
   int line = 0;
   int column = 0;
 
+  [[nodiscard]] bool empty() const noexcept { return file.empty(); }
   [[nodiscard]] std::string str() const {
     if (file.empty()) return "<input>";
     if (line <= 0) return file;
@@ -30,15 +51,21 @@ struct SourceLocation {
   }
 };
 
+/// Base of every exception railvib throws.
+class RAILVIB_EXCEPTION_API Error : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 /// A user error in an input: names the place, the key and the reason.
-/// what() reads "study.toml:12:5: track.spacing: must be > 0 (got -0.6)".
-class RAILVIB_EXCEPTION_API InputError : public std::runtime_error {
+/// what() reads "study.toml:12:5: track.spacing: must be > 0 (got -0.6)", or,
+/// for a value given in code, "TrackConfig.spacing_m: must be > 0 (got -0.6)".
+class RAILVIB_EXCEPTION_API InputError : public Error {
  public:
   InputError(SourceLocation where, std::string key, std::string reason)
-      : std::runtime_error(compose(where, key, reason)),
-        where_(std::move(where)),
-        key_(std::move(key)),
-        reason_(std::move(reason)) {}
+      : Error(compose(where, key, reason)), where_(std::move(where)), key_(std::move(key)), reason_(std::move(reason)) {}
+  /// A bad field or argument given in code: no location.
+  InputError(std::string key, std::string reason) : InputError(SourceLocation{}, std::move(key), std::move(reason)) {}
 
   [[nodiscard]] const SourceLocation& where() const noexcept { return where_; }
   [[nodiscard]] const std::string& key() const noexcept { return key_; }
@@ -46,7 +73,7 @@ class RAILVIB_EXCEPTION_API InputError : public std::runtime_error {
 
  private:
   static std::string compose(const SourceLocation& w, const std::string& k, const std::string& r) {
-    std::string s = w.str() + ": ";
+    std::string s = w.empty() ? std::string() : w.str() + ": ";
     if (!k.empty()) s += k + ": ";
     return s + r;
   }
@@ -55,17 +82,17 @@ class RAILVIB_EXCEPTION_API InputError : public std::runtime_error {
   std::string reason_;
 };
 
-/// A plugin could not be found, loaded, or made the object asked for.
-class RAILVIB_EXCEPTION_API PluginError : public std::runtime_error {
+/// A computation failed on valid input; the message says when and where.
+class RAILVIB_EXCEPTION_API NumericalError : public Error {
  public:
-  using std::runtime_error::runtime_error;
+  using Error::Error;
 };
 
-/// A computation failed for a reason the user can act on (singular matrix,
-/// a non-finite value appearing in a run, an unstable step).
-class RAILVIB_EXCEPTION_API NumericalError : public std::runtime_error {
+/// A plugin could not be found or loaded, or broke its contract; the message
+/// names the plugin and its path.
+class RAILVIB_EXCEPTION_API PluginError : public Error {
  public:
-  using std::runtime_error::runtime_error;
+  using Error::Error;
 };
 
 [[noreturn]] inline void assertion_failed(const char* expr, const char* file, int line, const char* msg) {
@@ -75,6 +102,7 @@ class RAILVIB_EXCEPTION_API NumericalError : public std::runtime_error {
 
 }  // namespace railvib
 
-/// Internal invariant (a bug if false); active in every build type.
+/// Internal invariant (a bug if false); active in every build type. Never for
+/// values a caller passes (throw InputError for those).
 #define RAILVIB_ASSERT(cond, msg) \
   ((cond) ? static_cast<void>(0) : ::railvib::assertion_failed(#cond, __FILE__, __LINE__, msg))

@@ -15,7 +15,8 @@ namespace railvib::io {
 
 class CsvWriter {
  public:
-  /// Opens `file` for writing and writes the header. Throws std::runtime_error.
+  /// Opens `file` for writing and writes the header. Throws InputError (on the
+  /// file) when it cannot.
   CsvWriter(const std::filesystem::path& file, const std::vector<std::string>& header);
   /// Writes one row of numbers (size must match the header).
   void row(const double* values, std::size_t count);

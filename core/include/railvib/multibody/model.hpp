@@ -64,9 +64,9 @@ class Model {
   int bandwidth_ = 0;
 };
 
-/// Collects bodies and forces; build() checks and freezes them. Programming
-/// errors in the arguments (an index out of range, a negative mass) throw
-/// std::invalid_argument naming the body or element.
+/// Collects bodies and forces; build() checks and freezes them. Bad arguments
+/// (an index out of range, a negative mass) throw InputError naming the body
+/// or element.
 class ModelBuilder {
  public:
   explicit ModelBuilder(int dofs);

@@ -28,7 +28,7 @@ struct Footprint {
 /// F[n]: mean vertical displacement over the footprint centred at x = n·spacing
 /// per unit total uniform load over the footprint at 0 [m/N], n = 0..count−1.
 /// Symmetric in ±n; F[0] is the dynamic flexibility of one footprint.
-/// Throws std::invalid_argument for a point footprint or count < 1.
+/// Throws InputError for a point footprint or count < 1.
 [[nodiscard]] std::vector<Complex> footprint_flexibility(const LayeredSoil& soil, const Footprint& footprint,
                                                          double spacing_m, int count, double tolerance = 1e-5);
 

@@ -57,7 +57,7 @@ struct SurfaceResponse {
 /// Surface displacement at each distance r (m from the load centre) for a
 /// unit total vertical load. `tolerance` is the target relative accuracy of
 /// the wavenumber truncation (the cost grows like tolerance^{-1/4}). Throws
-/// std::invalid_argument for r ≤ 0 with a point load, r < 0, or a disc
+/// InputError for r ≤ 0 with a point load, r < 0, or a disc
 /// radius ≤ 0.
 [[nodiscard]] SurfaceResponse surface_response(const LayeredSoil& soil, const Source& source,
                                                const std::vector<double>& radii_m, bool radial = false,

@@ -42,7 +42,7 @@ struct SurfaceKernel {
 /// precomputed; kernel(k) evaluates the surface flexibility at real k ≥ 0.
 class LayeredSoil {
  public:
-  /// Throws std::invalid_argument for an empty list or a bad layer, and for
+  /// Throws InputError for an empty list or a bad layer, and for
   /// ω ≤ 0 (the static limit is degenerate in this formulation: use a small ω).
   LayeredSoil(const std::vector<Layer>& layers, double omega_rad_s);
 
