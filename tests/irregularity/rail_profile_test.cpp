@@ -123,3 +123,32 @@ TEST_CASE("The [irregularity] section is checked", "[irregularity]") {
   CHECK_THROWS_WITH(read("kind = \"profile\"\nfile = \"nope.csv\"\n"), Contains("irregularity.file: no such file"));
   CHECK_THROWS_WITH(read("defects = [{ x = 5.0, length = -1, amplitude = 0 }]\n"), Contains("length: must be > 0"));
 }
+
+TEST_CASE("An irregularity described in code names its bad field", "[irregularity]") {
+  auto key_of = [](const IrregularityConfig& c) {
+    try {
+      c.validate();
+    } catch (const InputError& e) {
+      return e.key();
+    }
+    return std::string("(no error)");
+  };
+  IrregularityConfig c;
+  c.kind = IrregularityConfig::Kind::fra;
+  CHECK(key_of(c) == "(no error)");
+  auto with = [&](auto spoil) {
+    IrregularityConfig b = c;
+    spoil(b);
+    return key_of(b);
+  };
+  CHECK(with([](auto& b) { b.fra_class = 0; }) == "IrregularityConfig.fra_class");
+  CHECK(with([](auto& b) { b.wavelength_min_m = -1; }) == "IrregularityConfig.wavelength_min_m");
+  CHECK(with([](auto& b) { b.wavelength_max_m = 0.5; }) == "IrregularityConfig.wavelength_max_m");
+  CHECK(with([](auto& b) { b.components = 0; }) == "IrregularityConfig.components");
+  CHECK(with([](auto& b) { b.kind = IrregularityConfig::Kind::profile; }) == "IrregularityConfig.profile_file");
+  CHECK(with([](auto& b) { b.defects.push_back({0.0, 0.0, -1e-3}); }) == "IrregularityConfig.defects[0].length_m");
+  CHECK_THROWS_AS(make_rail_profile(IrregularityConfig{.fra_class = 9}, 0, 10), InputError);
+  CHECK_THROWS_AS(RailProfile(0.0, 0.0, {0, 0}, {0, 0}), InputError);
+  CHECK_THROWS_AS(RailProfile(0.0, 0.1, {0, 0}, {0}), InputError);
+  CHECK_THROWS_AS(fra_psd(7, 1.0), InputError);
+}

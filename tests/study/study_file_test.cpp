@@ -97,3 +97,10 @@ TEST_CASE("Command-line overrides (--set) change any key and are named in errors
   CHECK_THAT(error_of(base, {"track.foo=1"}), Contains("--set track.foo: track.foo: unknown key"));
   CHECK_THAT(error_of(base, {"nokey"}), Contains("expected key=value"));
 }
+
+TEST_CASE("A receptance grid given in code names its bad field", "[study]") {
+  CHECK_NOTHROW(ReceptanceConfig{}.validate());
+  CHECK_THROWS_WITH((ReceptanceConfig{.f_min_hz = -1}.validate()), Contains("ReceptanceConfig.f_min_hz"));
+  CHECK_THROWS_WITH((ReceptanceConfig{.f_min_hz = 10, .f_max_hz = 5}.validate()), Contains("ReceptanceConfig.f_max_hz"));
+  CHECK_THROWS_WITH((ReceptanceConfig{.f_step_hz = 1e-9}.validate()), Contains("ReceptanceConfig.f_step_hz"));
+}

@@ -24,7 +24,7 @@ CsvWriter::CsvWriter(const std::filesystem::path& file, const std::vector<std::s
 }
 
 void CsvWriter::row(const double* values, std::size_t count) {
-  RAILVIB_ASSERT(count == columns_, "CSV row size differs from the header");
+  if (count != columns_) throw InputError({file_.string(), 0, 0}, "", "a row of " + std::to_string(count) + " values for " + std::to_string(columns_) + " columns");
   line_.clear();
   char buf[64];
   for (std::size_t i = 0; i < count; ++i) {
@@ -37,7 +37,7 @@ void CsvWriter::row(const double* values, std::size_t count) {
 }
 
 void CsvWriter::row(const std::string& first, const std::vector<double>& rest) {
-  RAILVIB_ASSERT(rest.size() + 1 == columns_, "CSV row size differs from the header");
+  if (rest.size() + 1 != columns_) throw InputError({file_.string(), 0, 0}, "", "a row of " + std::to_string(rest.size() + 1) + " values for " + std::to_string(columns_) + " columns");
   out_ << first;
   for (double v : rest) out_ << ',' << format_number(v);
   out_ << '\n';

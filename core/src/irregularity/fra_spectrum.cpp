@@ -8,7 +8,7 @@ namespace railvib::irregularity {
 
 double fra_roughness_coefficient(int fra_class) {
   static constexpr double a_cm2[6] = {1.2107, 1.0181, 0.6816, 0.5376, 0.2095, 0.0339};
-  RAILVIB_ASSERT(fra_class >= 1 && fra_class <= 6, "FRA class out of 1..6");
+  if (fra_class < 1 || fra_class > 6) throw InputError("fra_class", "must be an FRA track class 1..6 (got " + std::to_string(fra_class) + ")");
   return a_cm2[fra_class - 1] * 1e-4;
 }
 

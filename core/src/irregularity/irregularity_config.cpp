@@ -1,10 +1,31 @@
 #include <railvib/irregularity/irregularity_config.hpp>
 
+#include <railvib/core/checks.hpp>
 #include <railvib/irregularity/fra_spectrum.hpp>
 
 namespace railvib::irregularity {
 
+void IrregularityConfig::validate() const {
+  if (fra_class < 1 || fra_class > 6) throw InputError("IrregularityConfig.fra_class", "must be an FRA track class 1..6");
+  checks::positive("IrregularityConfig.wavelength_min_m", wavelength_min_m);
+  checks::positive("IrregularityConfig.wavelength_max_m", wavelength_max_m);
+  if (!(wavelength_max_m > wavelength_min_m)) {
+    throw InputError("IrregularityConfig.wavelength_max_m", "must be greater than wavelength_min");
+  }
+  checks::between("IrregularityConfig.components", components, 1, 1000000);
+  if (kind == Kind::profile && profile_file.empty()) {
+    throw InputError("IrregularityConfig.profile_file", "missing: kind profile needs a CSV file (x_m,h_m)");
+  }
+  for (std::size_t i = 0; i < defects.size(); ++i) {
+    const std::string d = "IrregularityConfig.defects[" + std::to_string(i) + "].";
+    checks::finite(d + "x_start_m", defects[i].x_start_m);
+    checks::positive(d + "length_m", defects[i].length_m);
+    checks::finite(d + "amplitude_m", defects[i].amplitude_m);
+  }
+}
+
 RailProfile make_rail_profile(const IrregularityConfig& c, double x_begin_m, double x_end_m) {
+  c.validate();
   RailProfile p;
   switch (c.kind) {
     case IrregularityConfig::Kind::none: break;

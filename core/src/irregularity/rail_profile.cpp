@@ -11,8 +11,9 @@ namespace railvib::irregularity {
 
 RailProfile::RailProfile(double x_begin_m, double dx_m, std::vector<double> height_m, std::vector<double> slope)
     : x0_(x_begin_m), dx_(dx_m), h_(std::move(height_m)), slope_(std::move(slope)) {
-  RAILVIB_ASSERT(h_.size() == slope_.size(), "profile heights and slopes differ in size");
-  RAILVIB_ASSERT(dx_ > 0, "profile spacing must be positive");
+  if (h_.size() != slope_.size()) throw InputError("RailProfile", "heights and slopes differ in number");
+  if (!(dx_ > 0) || !std::isfinite(dx_)) throw InputError("RailProfile.dx_m", "must be > 0");
+  if (!std::isfinite(x0_)) throw InputError("RailProfile.x_begin_m", "must be finite");
 }
 
 double RailProfile::height(double x) const {

@@ -10,24 +10,25 @@ double Layer::pressure_speed_m_s() const {
   return std::sqrt(2 * shear_modulus_pa() * (1 - nu) / (1 - 2 * nu) / rho_kg_m3);
 }
 
-std::string layer_problem(const Layer& l, std::size_t i, std::size_t n) {
+LayerProblem layer_problem(const Layer& l, std::size_t i, std::size_t n) {
   std::ostringstream s;
   const bool last = i + 1 == n;
   const std::string name = last ? "the half-space (last layer)" : "layer " + std::to_string(i + 1);
-  if (!(l.E_pa > 0) || !std::isfinite(l.E_pa)) s << name << ": E must be > 0 (got " << l.E_pa << ")";
-  else if (!(l.nu > -1 && l.nu < 0.5)) s << name << ": nu must be in (-1, 0.5) (got " << l.nu << "; 0.5 is incompressible)";
-  else if (!(l.rho_kg_m3 > 0) || !std::isfinite(l.rho_kg_m3)) s << name << ": rho must be > 0 (got " << l.rho_kg_m3 << ")";
-  else if (!(l.damping >= 0 && l.damping < 0.5)) s << name << ": damping must be in [0, 0.5) (got " << l.damping << ")";
+  std::string field;
+  if (!(l.E_pa > 0) || !std::isfinite(l.E_pa)) field = "E_pa", s << name << ": E must be > 0 (got " << l.E_pa << ")";
+  else if (!(l.nu > -1 && l.nu < 0.5)) field = "nu", s << name << ": nu must be in (-1, 0.5) (got " << l.nu << "; 0.5 is incompressible)";
+  else if (!(l.rho_kg_m3 > 0) || !std::isfinite(l.rho_kg_m3)) field = "rho_kg_m3", s << name << ": rho must be > 0 (got " << l.rho_kg_m3 << ")";
+  else if (!(l.damping >= 0 && l.damping < 0.5)) field = "damping", s << name << ": damping must be in [0, 0.5) (got " << l.damping << ")";
   else if (!last && !(l.thickness_m > 0 && std::isfinite(l.thickness_m)))
-    s << name << ": thickness must be > 0 (got " << l.thickness_m << ")";
-  return s.str();
+    field = "thickness_m", s << name << ": thickness must be > 0 (got " << l.thickness_m << ")";
+  return {field, s.str()};
 }
 
 void check_layers(const std::vector<Layer>& layers, const SourceLocation& where, const std::string& key) {
   if (layers.empty()) throw InputError(where, key, "needs at least the half-space (one layer without thickness)");
   for (std::size_t i = 0; i < layers.size(); ++i) {
-    const std::string r = layer_problem(layers[i], i, layers.size());
-    if (!r.empty()) throw InputError(where, key, r);
+    const auto r = layer_problem(layers[i], i, layers.size());
+    if (!r.field.empty()) throw InputError(where, key, r.reason);
   }
 }
 

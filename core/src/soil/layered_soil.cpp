@@ -24,11 +24,11 @@ using M4 = Eigen::Matrix4cd;
 }  // namespace
 
 LayeredSoil::LayeredSoil(const std::vector<Layer>& layers, double omega) : omega_(omega) {
-  if (layers.empty()) throw InputError("", "LayeredSoil: no layers");
-  if (!(omega > 0) || !std::isfinite(omega)) throw InputError("", "LayeredSoil: omega must be > 0");
+  if (layers.empty()) throw InputError("LayeredSoil.layers", "no layers");
+  if (!(omega > 0) || !std::isfinite(omega)) throw InputError("LayeredSoil.omega", "must be > 0");
   for (std::size_t i = 0; i < layers.size(); ++i) {
-    const std::string r = layer_problem(layers[i], i, layers.size());
-    if (!r.empty()) throw InputError("", "LayeredSoil: " + r);
+    const auto r = layer_problem(layers[i], i, layers.size());
+    if (!r.field.empty()) throw InputError("LayeredSoil.layers[" + std::to_string(i) + "]." + r.field, r.reason);
   }
   for (std::size_t i = 0; i < layers.size(); ++i) {
     const Layer& l = layers[i];

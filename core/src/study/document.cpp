@@ -1,6 +1,7 @@
 #include <railvib/study/document.hpp>
 
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <map>
 #include <set>
@@ -142,6 +143,34 @@ SourceLocation Table::where(const std::string& key) const {
 }
 
 SourceLocation Table::where() const { return location_of(*doc_->impl_, doc_->file_.string(), as_table(node_)); }
+
+SourceLocation Table::locate(const std::string& path) const {
+  const toml::table* t = as_table(node_);
+  SourceLocation last = where();
+  std::stringstream ss(path);
+  std::string part;
+  while (std::getline(ss, part, '.')) {
+    if (t == nullptr) break;
+    std::string key = part;
+    long index = -1;
+    if (const auto open = part.find('['); open != std::string::npos && part.back() == ']') {
+      key = part.substr(0, open);
+      index = std::strtol(part.c_str() + open + 1, nullptr, 10);
+    }
+    const auto it = t->find(key);
+    if (it == t->end()) break;
+    last = key_location(*doc_->impl_, doc_->file_.string(), it->first, &it->second);
+    const toml::node* n = &it->second;
+    if (index >= 0) {
+      const auto* arr = n->as_array();
+      if (arr == nullptr || static_cast<std::size_t>(index) >= arr->size()) break;
+      n = arr->get(static_cast<std::size_t>(index));
+      last = location_of(*doc_->impl_, doc_->file_.string(), n);
+    }
+    t = n->as_table();
+  }
+  return last;
+}
 
 void Table::fail(const std::string& key, const std::string& reason) const {
   throw InputError(where(key), qualified(key), reason);

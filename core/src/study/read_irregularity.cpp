@@ -1,8 +1,27 @@
 #include <railvib/study/sections.hpp>
 
+#include <algorithm>
+#include <filesystem>
+
+#include "validated.hpp"
+
 namespace railvib::study {
 
 using namespace railvib::irregularity;
+
+namespace {
+
+const detail::FieldKeys kIrregularityKeys{"IrregularityConfig",
+                                          {{"fra_class", "fra_class"},
+                                           {"wavelength_min_m", "wavelength_min"},
+                                           {"wavelength_max_m", "wavelength_max"},
+                                           {"components", "components"},
+                                           {"profile_file", "file"},
+                                           {"defects[].x_start_m", "defects[].x"},
+                                           {"defects[].length_m", "defects[].length"},
+                                           {"defects[].amplitude_m", "defects[].amplitude"}}};
+
+}  // namespace
 
 IrregularityConfig read_irregularity(const Table& t, const Document& doc) {
   IrregularityConfig c;
@@ -14,15 +33,10 @@ IrregularityConfig read_irregularity(const Table& t, const Document& doc) {
 
   // Every key is read and checked whatever the kind, so that switching a
   // study between kinds (e.g. --set irregularity.kind=none) keeps it valid.
-  const auto cls = t.integer_or("fra_class", 6);
-  if (cls < 1 || cls > 6) t.fail("fra_class", "must be an FRA track class 1..6");
-  c.fra_class = static_cast<int>(cls);
-  c.wavelength_min_m = t.positive_or("wavelength_min", c.wavelength_min_m);
-  c.wavelength_max_m = t.positive_or("wavelength_max", c.wavelength_max_m);
-  if (!(c.wavelength_max_m > c.wavelength_min_m)) t.fail("wavelength_max", "must be greater than wavelength_min");
-  const auto n = t.integer_or("components", c.components);
-  if (n < 1 || n > 1000000) t.fail("components", "must be between 1 and 1000000");
-  c.components = static_cast<int>(n);
+  c.fra_class = static_cast<int>(std::clamp<std::int64_t>(t.integer_or("fra_class", 6), -1, 7));
+  c.wavelength_min_m = t.number_or("wavelength_min", c.wavelength_min_m);
+  c.wavelength_max_m = t.number_or("wavelength_max", c.wavelength_max_m);
+  c.components = static_cast<int>(std::clamp<std::int64_t>(t.integer_or("components", c.components), -1, 1000001));
   const auto seed = t.integer_or("seed", 1);
   if (seed < 0) t.fail("seed", "must be >= 0");
   c.seed = static_cast<unsigned long long>(seed);
@@ -35,13 +49,14 @@ IrregularityConfig read_irregularity(const Table& t, const Document& doc) {
     for (const auto& d : t.tables("defects")) {
       LocalDefect def;
       def.x_start_m = d.number("x");
-      def.length_m = d.positive("length");
+      def.length_m = d.number("length");
       def.amplitude_m = d.number("amplitude");
       d.finish();
       c.defects.push_back(def);
     }
   }
   t.finish();
+  detail::validated(t, {kIrregularityKeys}, [&] { c.validate(); });
   return c;
 }
 

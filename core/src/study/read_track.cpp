@@ -1,45 +1,69 @@
 #include <railvib/study/sections.hpp>
 
+#include <algorithm>
+#include <climits>
+
+#include "validated.hpp"
+
 namespace railvib::study {
+
+namespace {
+
+int saturated(std::int64_t v) { return static_cast<int>(std::clamp<std::int64_t>(v, INT_MIN, INT_MAX)); }
+
+const detail::FieldKeys kTrackKeys{
+    "TrackConfig",
+    {{"sleepers", "sleepers"},
+     {"spacing_m", "spacing"},
+     {"elements_per_bay", "elements_per_bay"},
+     {"transition_sleepers", "transition_sleepers"},
+     {"rail.E_pa", "rail.E"},
+     {"rail.I_m4", "rail.I"},
+     {"rail.rho_kg_m3", "rail.rho"},
+     {"rail.A_m2", "rail.A"},
+     {"railpad.k_n_m", "railpad.k"},
+     {"railpad.c_ns_m", "railpad.c"},
+     {"sleeper_mass_kg", "sleeper.mass"},
+     {"sleeper_length_m", "sleeper.length"},
+     {"sleeper_width_m", "sleeper.width"},
+     {"ballast.k_n_m", "ballast.k"},
+     {"ballast.c_ns_m", "ballast.c"}}};
+
+}  // namespace
 
 track::TrackConfig read_track(const Table& t) {
   track::TrackConfig c;
-  const auto sleepers = t.integer("sleepers");
-  if (sleepers < 3 || sleepers > 1000000) t.fail("sleepers", "must be between 3 and 1000000");
-  c.sleepers = static_cast<int>(sleepers);
-  c.spacing_m = t.positive("spacing");
-  const auto epb = t.integer_or("elements_per_bay", 2);
-  if (epb < 1 || epb > 64) t.fail("elements_per_bay", "must be between 1 and 64");
-  c.elements_per_bay = static_cast<int>(epb);
-  const auto nt = t.integer_or("transition_sleepers", 10);
-  if (nt < 0 || 2 * nt >= c.sleepers) t.fail("transition_sleepers", "must be >= 0 and leave flexible sleepers between the two transition zones");
-  c.transition_sleepers = static_cast<int>(nt);
+  c.sleepers = saturated(t.integer("sleepers"));
+  c.spacing_m = t.number("spacing");
+  c.elements_per_bay = saturated(t.integer_or("elements_per_bay", c.elements_per_bay));
+  c.transition_sleepers = saturated(t.integer_or("transition_sleepers", c.transition_sleepers));
 
   const auto rail = t.table("rail");
-  c.rail.E_pa = rail.positive("E");
-  c.rail.I_m4 = rail.positive("I");
-  c.rail.rho_kg_m3 = rail.positive("rho");
-  c.rail.A_m2 = rail.positive("A");
+  c.rail.E_pa = rail.number("E");
+  c.rail.I_m4 = rail.number("I");
+  c.rail.rho_kg_m3 = rail.number("rho");
+  c.rail.A_m2 = rail.number("A");
   rail.finish();
 
   const auto pad = t.table("railpad");
-  c.railpad.k_n_m = pad.positive("k");
-  c.railpad.c_ns_m = pad.non_negative_or("c", 0);
+  c.railpad.k_n_m = pad.number("k");
+  c.railpad.c_ns_m = pad.number_or("c", 0);
   pad.finish();
 
   const auto sl = t.table("sleeper");
-  c.sleeper_mass_kg = sl.positive("mass");
+  c.sleeper_mass_kg = sl.number("mass");
+  // 0 stands for "not given" in the struct; a footprint written in the file must be real.
   c.sleeper_length_m = sl.positive_or("length", 0);
   c.sleeper_width_m = sl.positive_or("width", 0);
-  if (c.sleeper_width_m > c.spacing_m) sl.fail("width", "wider than the sleeper spacing");
   sl.finish();
 
   const auto b = t.table("ballast");
-  c.ballast.k_n_m = b.positive("k");
-  c.ballast.c_ns_m = b.non_negative_or("c", 0);
+  c.ballast.k_n_m = b.number("k");
+  c.ballast.c_ns_m = b.number_or("c", 0);
   b.finish();
 
   t.finish();
+  detail::validated(t, {kTrackKeys}, [&] { c.validate(); });
   return c;
 }
 

@@ -4,11 +4,23 @@
 #include <cmath>
 #include <map>
 
+#include "validated.hpp"
+
 namespace railvib::study {
 
 using namespace railvib::vehicle;
 
 namespace {
+
+const detail::FieldKeys kVehicleKeys{
+    "VehicleConfig",
+    {{"speed_m_s", "speed_kmh"}, {"wheel_radius_m", "wheel_radius"}, {"hertz_constant_n_m1_5", "hertz_constant"}}};
+const detail::FieldKeys kHertzKeys{"HertzGeometry",
+                                   {{"wheel_radius_m", "wheel_radius"},
+                                    {"wheel_profile_radius_m", "wheel_profile_radius"},
+                                    {"rail_head_radius_m", "rail_head_radius"},
+                                    {"young_modulus_pa", "young_modulus"},
+                                    {"poisson_ratio", "poisson_ratio"}}};
 
 Suspension read_suspension(const Table& t) {
   Suspension s;
@@ -105,24 +117,23 @@ VehicleConfig read_vehicle(const Table& t, const Document& doc) {
   if (model == "A") c.model = ModelKind::A;
   else if (model == "C") c.model = ModelKind::C;
   else t.fail("model", "must be \"A\" (bounce-only lumped masses) or \"C\" (bounce + pitch), got \"" + model + "\"");
+  // Checked here, in the file's unit (the struct holds m/s).
   c.speed_m_s = t.non_negative_or("speed_kmh", 0) / 3.6;
-  c.wheel_radius_m = t.positive_or("wheel_radius", c.wheel_radius_m);
+  c.wheel_radius_m = t.number_or("wheel_radius", c.wheel_radius_m);
 
   c.hertz.wheel_radius_m = c.wheel_radius_m;
   const char* radius_keys[] = {"wheel_profile_radius", "rail_head_radius", "young_modulus", "poisson_ratio"};
   if (auto k = t.optional_number("hertz_constant")) {
-    if (!(*k > 0)) t.fail("hertz_constant", "must be > 0");
     for (const char* key : radius_keys)
       if (t.has(key)) t.fail(key, "not used: hertz_constant is given (remove one of the two)");
     c.hertz_constant_n_m1_5 = *k;
   } else {
-    c.hertz.wheel_profile_radius_m = t.positive_or("wheel_profile_radius", c.hertz.wheel_profile_radius_m);
-    c.hertz.rail_head_radius_m = t.positive_or("rail_head_radius", c.hertz.rail_head_radius_m);
-    c.hertz.young_modulus_pa = t.positive_or("young_modulus", c.hertz.young_modulus_pa);
+    c.hertz.wheel_profile_radius_m = t.number_or("wheel_profile_radius", c.hertz.wheel_profile_radius_m);
+    c.hertz.rail_head_radius_m = t.number_or("rail_head_radius", c.hertz.rail_head_radius_m);
+    c.hertz.young_modulus_pa = t.number_or("young_modulus", c.hertz.young_modulus_pa);
     c.hertz.poisson_ratio = t.number_or("poisson_ratio", c.hertz.poisson_ratio);
-    if (!(c.hertz.poisson_ratio > -1 && c.hertz.poisson_ratio < 0.5)) t.fail("poisson_ratio", "must be in (-1, 0.5)");
-    c.hertz_constant_n_m1_5 = hertz_constant(c.hertz);
     c.hertz_from_radii = true;
+    detail::validated(t, {kVehicleKeys, kHertzKeys}, [&] { c.hertz_constant_n_m1_5 = hertz_constant(c.hertz); });
   }
 
   const bool has_preset = t.has("preset"), has_file = t.has("composition_file"), has_inline = t.has("composition");
@@ -135,7 +146,6 @@ VehicleConfig read_vehicle(const Table& t, const Document& doc) {
     c.preset = t.string("preset");
     if (c.preset != "thalys") t.fail("preset", "unknown preset \"" + c.preset + "\" (available: thalys)");
     c.composition = thalys_composition();
-    validate(c.composition, c.wheel_radius_m);
   } else if (has_file) {
     const std::string file = t.string("composition_file");
     const auto path = doc.resolve(file);
@@ -152,6 +162,7 @@ VehicleConfig read_vehicle(const Table& t, const Document& doc) {
     c.composition = read_composition(t.table("composition"), c.wheel_radius_m);
   }
   t.finish();
+  detail::validated(t, {kVehicleKeys, kHertzKeys}, [&] { c.validate(); });
   return c;
 }
 

@@ -3,7 +3,10 @@
 #include <cmath>
 
 #include <railvib/soil/host_parameters.hpp>
+#include <railvib/core/checks.hpp>
 #include <railvib/study/sections.hpp>
+
+#include "validated.hpp"
 
 namespace railvib {
 
@@ -15,16 +18,26 @@ std::vector<double> ReceptanceConfig::frequencies_hz() const {
   return f;
 }
 
+void ReceptanceConfig::validate() const {
+  checks::non_negative("ReceptanceConfig.f_min_hz", f_min_hz);
+  checks::positive("ReceptanceConfig.f_max_hz", f_max_hz);
+  checks::positive("ReceptanceConfig.f_step_hz", f_step_hz);
+  if (!(f_max_hz > f_min_hz)) throw InputError("ReceptanceConfig.f_max_hz", "f_max must be greater than f_min");
+  if ((f_max_hz - f_min_hz) / f_step_hz > 1e7) throw InputError("ReceptanceConfig.f_step_hz", "more than 10 million frequencies");
+}
+
 namespace {
+
+const study::detail::FieldKeys kReceptanceKeys{
+    "ReceptanceConfig", {{"f_min_hz", "f_min"}, {"f_max_hz", "f_max"}, {"f_step_hz", "f_step"}}};
 
 ReceptanceConfig read_receptance(const study::Table& t) {
   ReceptanceConfig r;
-  r.f_min_hz = t.non_negative_or("f_min", r.f_min_hz);
-  r.f_max_hz = t.positive_or("f_max", r.f_max_hz);
-  r.f_step_hz = t.positive_or("f_step", r.f_step_hz);
-  if (!(r.f_max_hz > r.f_min_hz)) t.fail(t.has("f_max") ? "f_max" : "f_min", "f_max must be greater than f_min");
-  if ((r.f_max_hz - r.f_min_hz) / r.f_step_hz > 1e7) t.fail("f_step", "more than 10 million frequencies");
+  r.f_min_hz = t.number_or("f_min", r.f_min_hz);
+  r.f_max_hz = t.number_or("f_max", r.f_max_hz);
+  r.f_step_hz = t.number_or("f_step", r.f_step_hz);
   t.finish();
+  study::detail::validated(t, {kReceptanceKeys}, [&] { r.validate(); });
   return r;
 }
 

@@ -31,7 +31,7 @@ struct DynamicStiffness {
     const auto& f = t.foundation();
     Eigen::SparseMatrix<double> pattern = t.K() + t.C() + t.M();
     if (f.has_dynamic_stiffness()) {
-      RAILVIB_ASSERT(f.dofs_per_sleeper() > 0, "a dynamic-stiffness foundation needs a DOF per sleeper");
+      if (f.dofs_per_sleeper() <= 0) throw PluginError("the foundation has a dynamic stiffness but no DOF under the sleepers to put it on");
       n_sleepers = t.sleepers();
       Triplets dense;
       for (int a = 0; a < n_sleepers; ++a)
@@ -110,7 +110,9 @@ void solve_range(const TrackModel& t, const std::vector<double>& f_hz, std::size
 
 Eigen::MatrixXcd receptance_matrix(const TrackModel& t, const std::vector<double>& f_hz, int force_dof,
                                    const std::vector<int>& response, int threads) {
-  RAILVIB_ASSERT(force_dof >= 0 && force_dof < t.dofs(), "force DOF out of range");
+  if (force_dof < 0 || force_dof >= t.dofs()) throw InputError("force_dof", "out of range (got " + std::to_string(force_dof) + " of " + std::to_string(t.dofs()) + " DOFs)");
+  for (int r : response)
+    if (r < 0 || r >= t.dofs()) throw InputError("response_dofs", "out of range (got " + std::to_string(r) + " of " + std::to_string(t.dofs()) + " DOFs)");
   Eigen::MatrixXcd out(static_cast<Eigen::Index>(f_hz.size()), static_cast<Eigen::Index>(response.size()));
   if (f_hz.empty()) return out;
   // Below ~64 frequencies per thread the per-thread analysis does not pay.

@@ -34,7 +34,8 @@ void add_kelvin(Triplets& C, Triplets& K, int a, int b, const KelvinElement& e) 
 
 TrackModel::TrackModel(const TrackConfig& config, std::shared_ptr<const Foundation> foundation)
     : config_(config), foundation_(std::move(foundation)) {
-  RAILVIB_ASSERT(foundation_ != nullptr, "a track needs a foundation");
+  config_.validate();
+  if (foundation_ == nullptr) throw InputError("TrackModel", "a track needs a foundation (got none)");
   const int n = config_.sleepers;
   const int epb = config_.elements_per_bay;
   const double d = config_.spacing_m;

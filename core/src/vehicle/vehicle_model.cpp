@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numeric>
 
+#include <railvib/core/checks.hpp>
+
 namespace railvib::vehicle {
 
 namespace mb = railvib::multibody;
@@ -72,7 +74,13 @@ class RigidRailContact final : public mb::Force {
 
 }  // namespace
 
+void VehicleModelOptions::validate() const {
+  checks::non_negative("VehicleModelOptions.speed_m_s", speed_m_s);
+  checks::non_negative("VehicleModelOptions.rigid_rail_hertz_n_m1_5", rigid_rail_hertz_n_m1_5);
+}
+
 VehicleModel build_vehicle_model(const Composition& c, ModelKind kind, const VehicleModelOptions& o) {
+  o.validate();
   validate(c, 0.0);  // compositions built in code get the reader's checks (wheel clearance aside)
   VehicleModel vm;
   vm.kind = kind;

@@ -24,11 +24,16 @@ struct IrregularityConfig {
   double wavelength_min_m = 1.0;
   double wavelength_max_m = 100.0;
   int components = 1024;
-  std::filesystem::path profile_file;
-  std::vector<LocalDefect> defects;
+  std::filesystem::path profile_file{};
+  std::vector<LocalDefect> defects{};
+
+  /// Throws InputError naming the field ("IrregularityConfig.fra_class"):
+  /// FRA class 1..6, 0 < λ_min < λ_max, 1 to 10⁶ components, a file for
+  /// kind profile, defects of finite position and amplitude and length > 0.
+  void validate() const;
 };
 
-/// The profile the config describes, covering [x_begin, x_end] (m).
+/// The profile the config describes (checked first), covering [x_begin, x_end] (m).
 [[nodiscard]] RailProfile make_rail_profile(const IrregularityConfig& c, double x_begin_m, double x_end_m);
 
 }  // namespace railvib::irregularity

@@ -22,10 +22,15 @@ struct Layer {
   [[nodiscard]] double pressure_speed_m_s() const;
 };
 
-/// Why layer i of n is not a valid layer ("" when it is): E > 0, −1 < ν < 0.5,
-/// ρ > 0, 0 ≤ β < 0.5, finite thickness > 0 except for the last (the
-/// half-space), whose thickness is ignored.
-[[nodiscard]] std::string layer_problem(const Layer& layer, std::size_t i, std::size_t n);
+/// What is wrong with layer i of n: the field ("E_pa", …; empty when the
+/// layer is valid) and the reason. Rules: E > 0, −1 < ν < 0.5, ρ > 0,
+/// 0 ≤ β < 0.5, finite thickness > 0 except for the last (the half-space),
+/// whose thickness is ignored.
+struct LayerProblem {
+  std::string field;
+  std::string reason;
+};
+[[nodiscard]] LayerProblem layer_problem(const Layer& layer, std::size_t i, std::size_t n);
 
 /// Checks a layer list outside a study file (throws InputError at `where`).
 void check_layers(const std::vector<Layer>& layers, const SourceLocation& where, const std::string& key);

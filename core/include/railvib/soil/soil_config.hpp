@@ -15,6 +15,11 @@ struct SoilConfig {
   std::vector<double> greens_frequencies_hz;  ///< grid of `railvib soil`
   std::vector<double> greens_distances_m;     ///< grid of `railvib soil`
   SourceLocation where;                       ///< of the `layers` key
+
+  /// Throws InputError naming the field ("SoilConfig.layers[1].E_pa"): at
+  /// least one layer, each valid (layer_problem), receivers and distances
+  /// > 0, frequencies ≥ 0.
+  void validate() const;
 };
 
 }  // namespace railvib::soil

@@ -28,6 +28,10 @@ class Table {
   [[nodiscard]] std::string qualified(const std::string& key) const { return name_.empty() ? key : name_ + "." + key; }
   [[nodiscard]] SourceLocation where(const std::string& key) const;
   [[nodiscard]] SourceLocation where() const;
+  /// Location of a key below this table given as a path ("rail.E",
+  /// "layers[1].E"); where the path stops existing, the last table reached.
+  /// Reads nothing (marks no key used).
+  [[nodiscard]] SourceLocation locate(const std::string& path) const;
   [[noreturn]] void fail(const std::string& key, const std::string& reason) const;
 
   [[nodiscard]] double number(const std::string& key) const;

@@ -32,6 +32,9 @@ struct ReceptanceConfig {
   double f_max_hz = 200.0;
   double f_step_hz = 0.5;
   [[nodiscard]] std::vector<double> frequencies_hz() const;
+  /// Throws InputError naming the field: 0 ≤ f_min < f_max, f_step > 0, at
+  /// most 10⁷ frequencies.
+  void validate() const;
 };
 
 struct Study {

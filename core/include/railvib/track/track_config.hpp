@@ -23,7 +23,7 @@ struct TrackConfig {
   int sleepers = 160;
   double spacing_m = 0.6;
   int elements_per_bay = 2;
-  RailProperties rail;            ///< one rail
+  RailProperties rail{};          ///< one rail
   KelvinElement railpad{120e6, 4e3};  ///< one rail seat
   double sleeper_mass_kg = 150;
   double sleeper_length_m = 0;    ///< across the track; 0 = not given
@@ -32,6 +32,13 @@ struct TrackConfig {
   /// Sleepers at each end over which the support stiffens smoothly towards
   /// the rigid track beyond (see docs/track-model.md).
   int transition_sleepers = 10;
+
+  /// Throws InputError naming the field ("TrackConfig.spacing_m"): at least
+  /// 3 sleepers (at most 10⁶), spacing > 0, 1–64 elements per bay, transition
+  /// zones that leave flexible sleepers between them, positive rail
+  /// properties, masses and stiffnesses, damping ≥ 0, a footprint no wider
+  /// than the spacing.
+  void validate() const;
 };
 
 }  // namespace railvib::track

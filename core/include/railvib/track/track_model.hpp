@@ -40,6 +40,8 @@ struct RailPoint {
 
 class TrackModel {
  public:
+  /// Assembles the track; `config` is checked (TrackConfig::validate) and a
+  /// foundation is required (both InputError).
   TrackModel(const TrackConfig& config, std::shared_ptr<const Foundation> foundation);
 
   [[nodiscard]] const TrackConfig& config() const noexcept { return config_; }

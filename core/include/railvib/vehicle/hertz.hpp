@@ -20,9 +20,13 @@ struct HertzGeometry {
   double rail_longitudinal_radius_m = std::numeric_limits<double>::infinity();  ///< straight rail
   double young_modulus_pa = 210e9;
   double poisson_ratio = 0.3;
+
+  /// Throws InputError naming the field ("HertzGeometry.rail_head_radius_m"):
+  /// radii > 0 (∞ allowed), E > 0, −1 < ν < 0.5.
+  void validate() const;
 };
 
-/// Single-wheel K_Hz in N/m^1.5.
+/// Single-wheel K_Hz in N/m^1.5 (checks `g` first).
 [[nodiscard]] double hertz_constant(const HertzGeometry& g);
 
 }  // namespace railvib::vehicle

@@ -28,6 +28,11 @@ struct VehicleConfig {
   HertzGeometry hertz;
   Composition composition;
   SourceLocation where;  ///< the [vehicle] table
+
+  /// Throws InputError naming the field ("VehicleConfig.wheel_radius_m"):
+  /// speed ≥ 0, wheel radius > 0, K_Hz > 0 (or, from radii, a valid
+  /// `hertz`), and a valid composition (vehicle::validate).
+  void validate() const;
 };
 
 }  // namespace railvib::vehicle

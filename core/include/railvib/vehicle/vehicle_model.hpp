@@ -34,6 +34,9 @@ struct VehicleModelOptions {
   /// When > 0, each wheelset rests on a rigid rail at z = 0 through the Hertz
   /// contact N = 2·K_Hz·δ^{3/2}, δ = −z (both wheels), as a multibody user force.
   double rigid_rail_hertz_n_m1_5 = 0;
+
+  /// Throws InputError naming the field: a finite speed ≥ 0, K_Hz ≥ 0.
+  void validate() const;
 };
 
 struct VehicleModel {
@@ -45,7 +48,7 @@ struct VehicleModel {
   double rigid_rail_hertz_n_m1_5 = 0;  ///< as built (0: no rail)
 };
 
-/// Checks `c` with validate() (InputError on a bad composition) and builds the model.
+/// Checks `c` with validate() and `o` (InputError on either) and builds the model.
 [[nodiscard]] VehicleModel build_vehicle_model(const Composition& c, ModelKind kind, const VehicleModelOptions& o);
 
 /// Number of coordinates without building: C: 2 per carbody and bogie + 1 per

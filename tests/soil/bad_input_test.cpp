@@ -1,0 +1,67 @@
+// A soil described in code: every bad value is an InputError naming the
+// struct and field (no location), the same rules as the [soil] reader.
+#include <catch2/catch.hpp>
+
+#include <functional>
+
+#include <railvib/soil/footprint.hpp>
+#include <railvib/soil/soil_config.hpp>
+
+using namespace railvib;
+using railvib::soil::Layer;
+
+namespace {
+
+template <class F>
+std::string error_key(F&& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    CHECK(e.where().empty());
+    return e.key();
+  }
+  return "(no error)";
+}
+
+soil::SoilConfig two_layers() {
+  soil::SoilConfig c;
+  c.layers = {{2.7, 129e6, 0.3, 1600, 0.025}, {0, 659e6, 0.3, 2000, 0.025}};
+  c.receivers_m = {9, 15};
+  c.greens_frequencies_hz = {0, 10};
+  c.greens_distances_m = {3};
+  return c;
+}
+
+}  // namespace
+
+TEST_CASE("Every field of SoilConfig is checked and named", "[soil]") {
+  CHECK(error_key([] { two_layers().validate(); }) == "(no error)");
+  const std::vector<std::pair<std::string, std::function<void(soil::SoilConfig&)>>> cases = {
+      {"SoilConfig.layers", [](auto& c) { c.layers.clear(); }},
+      {"SoilConfig.layers[0].thickness_m", [](auto& c) { c.layers[0].thickness_m = 0; }},
+      {"SoilConfig.layers[0].E_pa", [](auto& c) { c.layers[0].E_pa = -1; }},
+      {"SoilConfig.layers[1].nu", [](auto& c) { c.layers[1].nu = 0.5; }},
+      {"SoilConfig.layers[1].rho_kg_m3", [](auto& c) { c.layers[1].rho_kg_m3 = 0; }},
+      {"SoilConfig.layers[0].damping", [](auto& c) { c.layers[0].damping = -0.01; }},
+      {"SoilConfig.receivers_m", [](auto& c) { c.receivers_m.push_back(0); }},
+      {"SoilConfig.greens_frequencies_hz", [](auto& c) { c.greens_frequencies_hz.push_back(-1); }},
+      {"SoilConfig.greens_distances_m", [](auto& c) { c.greens_distances_m.push_back(-3); }},
+  };
+  for (const auto& [field, spoil] : cases) {
+    auto c = two_layers();
+    spoil(c);
+    INFO(field);
+    CHECK(error_key([&] { c.validate(); }) == field);
+  }
+}
+
+TEST_CASE("The soil model and its footprints refuse bad values given in code", "[soil]") {
+  const std::vector<Layer> ok = two_layers().layers;
+  CHECK(error_key([&] { soil::LayeredSoil(ok, 0.0); }) == "LayeredSoil.omega");
+  CHECK(error_key([&] { soil::LayeredSoil({}, 10.0); }) == "LayeredSoil.layers");
+  CHECK(error_key([&] { soil::LayeredSoil({{0, 1e8, 0.6, 1800, 0}}, 10.0); }) == "LayeredSoil.layers[0].nu");
+  const soil::LayeredSoil s(ok, 2 * 3.14159 * 10);
+  CHECK_THROWS_AS(soil::footprint_flexibility(s, {}, 0.6, 3), InputError);       // a point has no mean displacement
+  CHECK_THROWS_AS(soil::footprint_flexibility(s, {2.6, 0.3}, 0.6, 0), InputError);
+  CHECK_THROWS_AS(soil::surface_response(s, {}, {0.0}), InputError);            // r = 0 under a point load
+}
