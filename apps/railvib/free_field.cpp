@@ -2,12 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <exception>
+#include <memory>
 #include <numbers>
 #include <stdexcept>
-#include <thread>
 
 #include <railvib/analysis/fft.hpp>
+#include <railvib/core/parallel.hpp>
 
 namespace railvib::cli {
 
@@ -20,33 +20,6 @@ std::size_t even_fast_size(std::size_t n) {
   std::size_t m = analysis::next_fast_size(n);
   while (m % 2 != 0) m = analysis::next_fast_size(m + 1);
   return m;
-}
-
-int resolve_threads(int threads, std::size_t count) {
-  const int n = threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  return std::max(1, std::min<int>(n, static_cast<int>(count)));
-}
-
-template <class F>
-void parallel(int threads, std::size_t count, F&& body) {
-  const int n = resolve_threads(threads, count);
-  std::vector<std::exception_ptr> errors(static_cast<std::size_t>(n));
-  auto run = [&](int t) {
-    try {
-      body(t, n);
-    } catch (...) {
-      errors[static_cast<std::size_t>(t)] = std::current_exception();
-    }
-  };
-  if (n == 1) {
-    run(0);
-  } else {
-    std::vector<std::thread> pool;
-    for (int t = 0; t < n; ++t) pool.emplace_back(run, t);
-    for (auto& th : pool) th.join();
-  }
-  for (auto& e : errors)
-    if (e) std::rethrow_exception(e);
 }
 
 }  // namespace
@@ -77,13 +50,11 @@ FreeFieldResult free_field_velocity(const soil::GroundForces& forces, const std:
 
   // 2. Coarse transfer functions, Hc[pair][m].
   std::vector<std::vector<Complex>> Hc(S * R, std::vector<Complex>(M + 1));
-  parallel(o.threads, M + 1, [&](int t, int n) {
-    for (std::size_t m = static_cast<std::size_t>(t); m <= M; m += static_cast<std::size_t>(n)) {
-      const double f = soil::evaluated_frequency_hz(static_cast<double>(m) * dfc);
-      const soil::LayeredSoil ls(layers, 2 * kPi * f);
-      const auto h = soil::footprint_to_points_table(ls, footprint, points, o.tolerance);
-      for (std::size_t p = 0; p < h.size(); ++p) Hc[p][m] = h[p];
-    }
+  parallel_for(M + 1, worker_count(o.threads, M + 1), Schedule::interleaved, [&](std::size_t m, int) {
+    const double f = soil::evaluated_frequency_hz(static_cast<double>(m) * dfc);
+    const soil::LayeredSoil ls(layers, 2 * kPi * f);
+    const auto h = soil::footprint_to_points_table(ls, footprint, points, o.tolerance);
+    for (std::size_t p = 0; p < h.size(); ++p) Hc[p][m] = h[p];
   });
 
   // 1. Force spectra (continuous-transform estimate, N·s).
@@ -96,12 +67,22 @@ FreeFieldResult free_field_velocity(const soil::GroundForces& forces, const std:
   }
 
   // 3. Interpolate each pair onto the fine grid and superpose.
+  // Each worker sums its own pairs (interleaved) into its partial spectra;
+  // the partials are added in worker order below.
+  const int workers = worker_count(o.threads, S * R);
   std::vector<std::vector<std::vector<Complex>>> partial(
-      static_cast<std::size_t>(resolve_threads(o.threads, S * R)), std::vector<std::vector<Complex>>(R, std::vector<Complex>(K + 1, 0.0)));
-  parallel(o.threads, S * R, [&](int t, int n) {
-    analysis::RealFft small(Lc), big(Lf);
+      static_cast<std::size_t>(workers), std::vector<std::vector<Complex>>(R, std::vector<Complex>(K + 1, 0.0)));
+  struct Ffts {
+    analysis::RealFft small, big;
+  };
+  std::vector<std::unique_ptr<Ffts>> ffts(static_cast<std::size_t>(workers));
+  parallel_for(S * R, workers, Schedule::interleaved, [&](std::size_t p, int t) {
+    auto& fw = ffts[static_cast<std::size_t>(t)];
+    if (!fw) fw = std::make_unique<Ffts>(Ffts{analysis::RealFft(Lc), analysis::RealFft(Lf)});
+    auto& small = fw->small;
+    auto& big = fw->big;
     auto& U = partial[static_cast<std::size_t>(t)];
-    for (std::size_t p = static_cast<std::size_t>(t); p < S * R; p += static_cast<std::size_t>(n)) {
+    {
       auto cb = small.complex_buffer();
       std::fill(cb.begin(), cb.end(), Complex(0));
       for (std::size_t m = 0; m <= M; ++m) cb[m] = Hc[p][m];

@@ -2,11 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <exception>
 #include <numbers>
-#include <thread>
 
 #include <railvib/core/error.hpp>
+#include <railvib/core/parallel.hpp>
 
 #include "bessel.hpp"
 #include "quadrature.hpp"
@@ -269,32 +268,14 @@ std::vector<Complex> point_greens_table(const std::vector<Layer>& layers, const 
                                         const std::vector<double>& r, int threads) {
   std::vector<Complex> out(f_hz.size() * r.size());
   if (out.empty()) return out;
-  int n_threads = threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  n_threads = std::max(1, std::min<int>(n_threads, static_cast<int>(f_hz.size())));
-  std::vector<std::exception_ptr> errors(static_cast<std::size_t>(n_threads));
-  auto work = [&](int t) {
-    try {
-      // Interleaved: the cost grows with frequency.
-      for (std::size_t i = static_cast<std::size_t>(t); i < f_hz.size(); i += static_cast<std::size_t>(n_threads)) {
-        const LayeredSoil soil(layers, 2 * kPi * evaluated_frequency_hz(f_hz[i]));
-        // Tighter than the default: the table is cheap and its far, damped
-        // values are small against the near-field scale the tolerance measures.
-        const auto u = surface_response(soil, Source{}, r, false, 1e-7).uz;
-        std::copy(u.begin(), u.end(), out.begin() + static_cast<std::ptrdiff_t>(i * r.size()));
-      }
-    } catch (...) {
-      errors[static_cast<std::size_t>(t)] = std::current_exception();
-    }
-  };
-  if (n_threads == 1) {
-    work(0);
-  } else {
-    std::vector<std::thread> pool;
-    for (int t = 0; t < n_threads; ++t) pool.emplace_back(work, t);
-    for (auto& th : pool) th.join();
-  }
-  for (auto& e : errors)
-    if (e) std::rethrow_exception(e);
+  // Interleaved: the cost grows with frequency.
+  parallel_for(f_hz.size(), worker_count(threads, f_hz.size()), Schedule::interleaved, [&](std::size_t i, int) {
+    const LayeredSoil soil(layers, 2 * kPi * evaluated_frequency_hz(f_hz[i]));
+    // Tighter than the default: the table is cheap and its far, damped
+    // values are small against the near-field scale the tolerance measures.
+    const auto u = surface_response(soil, Source{}, r, false, 1e-7).uz;
+    std::copy(u.begin(), u.end(), out.begin() + static_cast<std::ptrdiff_t>(i * r.size()));
+  });
   return out;
 }
 

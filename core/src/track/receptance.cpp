@@ -2,11 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <numbers>
-#include <thread>
 
 #include <Eigen/KLUSupport>
 #include <Eigen/SparseCore>
+
+#include <railvib/core/parallel.hpp>
 
 #include "klu_complex.hpp"
 
@@ -88,23 +90,28 @@ struct DynamicStiffness {
   }
 };
 
-void solve_range(const TrackModel& t, const std::vector<double>& f_hz, std::size_t begin, std::size_t end,
-                 int force_dof, const std::vector<int>& response, Eigen::MatrixXcd& out) {
-  DynamicStiffness ds(t);
-  detail::KluComplex lu(ds.A);
-  Eigen::VectorXcd u(t.dofs());
-  Eigen::MatrixXcd z(ds.n_sleepers, ds.n_sleepers);
-  for (std::size_t i = begin; i < end; ++i) {
-    ds.set(2.0 * std::numbers::pi * f_hz[i], t, z);
+// One worker's solver: the pattern analysed once, then refactorised per
+// frequency with the previous pivot sequence (so a worker's frequencies are
+// taken in order, in one block).
+struct Solver {
+  DynamicStiffness ds;
+  detail::KluComplex lu;
+  Eigen::VectorXcd u;
+  Eigen::MatrixXcd z;
+  explicit Solver(const TrackModel& t) : ds(t), lu(ds.A), u(t.dofs()), z(ds.n_sleepers, ds.n_sleepers) {}
+
+  void solve(const TrackModel& t, double f_hz, int force_dof, const std::vector<int>& response, Eigen::MatrixXcd& out,
+             Eigen::Index row) {
+    ds.set(2.0 * std::numbers::pi * f_hz, t, z);
     if (!lu.factorize(ds.A)) {
-      throw NumericalError("receptance: the dynamic stiffness is singular at " + std::to_string(f_hz[i]) + " Hz");
+      throw NumericalError("receptance: the dynamic stiffness is singular at " + std::to_string(f_hz) + " Hz");
     }
     u.setZero();
     u[force_dof] = 1.0;
     lu.solve(u);
-    for (std::size_t r = 0; r < response.size(); ++r) out(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(r)) = u[response[r]];
+    for (std::size_t r = 0; r < response.size(); ++r) out(row, static_cast<Eigen::Index>(r)) = u[response[r]];
   }
-}
+};
 
 }  // namespace
 
@@ -115,29 +122,14 @@ Eigen::MatrixXcd receptance_matrix(const TrackModel& t, const std::vector<double
     if (r < 0 || r >= t.dofs()) throw InputError("response_dofs", "out of range (got " + std::to_string(r) + " of " + std::to_string(t.dofs()) + " DOFs)");
   Eigen::MatrixXcd out(static_cast<Eigen::Index>(f_hz.size()), static_cast<Eigen::Index>(response.size()));
   if (f_hz.empty()) return out;
-  // Below ~64 frequencies per thread the per-thread analysis does not pay.
-  int n_threads = threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  n_threads = std::max(1, std::min<int>(n_threads, static_cast<int>(f_hz.size() / 64)));
-  if (n_threads == 1) {
-    solve_range(t, f_hz, 0, f_hz.size(), force_dof, response, out);
-    return out;
-  }
-  std::vector<std::thread> pool;
-  std::vector<std::exception_ptr> errors(static_cast<std::size_t>(n_threads));
-  const std::size_t chunk = (f_hz.size() + n_threads - 1) / n_threads;
-  for (int i = 0; i < n_threads; ++i) {
-    const std::size_t b = i * chunk, e = std::min(f_hz.size(), b + chunk);
-    pool.emplace_back([&, i, b, e] {
-      try {
-        solve_range(t, f_hz, b, e, force_dof, response, out);
-      } catch (...) {
-        errors[static_cast<std::size_t>(i)] = std::current_exception();
-      }
-    });
-  }
-  for (auto& th : pool) th.join();
-  for (auto& err : errors)
-    if (err) std::rethrow_exception(err);
+  // Below ~64 frequencies per worker the per-worker analysis does not pay.
+  const int workers = worker_count(threads, f_hz.size(), 64);
+  std::vector<std::unique_ptr<Solver>> solvers(static_cast<std::size_t>(workers));
+  parallel_for(f_hz.size(), workers, Schedule::blocks, [&](std::size_t i, int w) {
+    auto& s = solvers[static_cast<std::size_t>(w)];
+    if (!s) s = std::make_unique<Solver>(t);
+    s->solve(t, f_hz[i], force_dof, response, out, static_cast<Eigen::Index>(i));
+  });
   return out;
 }
 

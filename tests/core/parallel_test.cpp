@@ -1,0 +1,56 @@
+// parallel_for: every item once, on the worker its static schedule names,
+// and errors come back after every worker has finished.
+#include <catch2/catch.hpp>
+
+#include <atomic>
+#include <stdexcept>
+
+#include <railvib/core/parallel.hpp>
+
+using railvib::parallel_for;
+using railvib::Schedule;
+
+TEST_CASE("Each item runs once, on the worker the schedule assigns", "[parallel]") {
+  for (const Schedule s : {Schedule::blocks, Schedule::interleaved}) {
+    for (int workers : {1, 2, 3, 7}) {
+      const std::size_t n = 20;
+      std::vector<int> owner(n, -1), visits(n, 0);
+      parallel_for(n, workers, s, [&](std::size_t i, int w) {
+        owner[i] = w;  // distinct items: no two workers write the same slot
+        ++visits[i];
+      });
+      const std::size_t chunk = (n + workers - 1) / workers;
+      for (std::size_t i = 0; i < n; ++i) {
+        CHECK(visits[i] == 1);
+        const auto expected = s == Schedule::blocks ? i / chunk : i % static_cast<std::size_t>(workers);
+        CHECK(owner[i] == static_cast<int>(expected));
+      }
+    }
+  }
+}
+
+TEST_CASE("A worker takes its items in increasing order", "[parallel]") {
+  std::vector<std::vector<std::size_t>> seen(3);
+  parallel_for(11, 3, Schedule::blocks, [&](std::size_t i, int w) { seen[static_cast<std::size_t>(w)].push_back(i); });
+  CHECK(seen[0] == std::vector<std::size_t>{0, 1, 2, 3});
+  CHECK(seen[2] == std::vector<std::size_t>{8, 9, 10});
+}
+
+TEST_CASE("The lowest failed worker's exception is rethrown after all have run", "[parallel]") {
+  std::atomic<int> done{0};
+  CHECK_THROWS_WITH(parallel_for(8, 4, Schedule::interleaved,
+                                 [&](std::size_t i, int w) {
+                                   ++done;
+                                   if (w >= 1 && i >= 4) throw std::runtime_error("worker " + std::to_string(w));
+                                 }),
+                    "worker 1");
+  CHECK(done == 8);  // workers 1–3 stop at their second item, after it ran
+}
+
+TEST_CASE("worker_count caps the workers by the items each must get", "[parallel]") {
+  CHECK(railvib::worker_count(8, 100, 64) == 1);
+  CHECK(railvib::worker_count(8, 200, 64) == 3);
+  CHECK(railvib::worker_count(2, 5) == 2);
+  CHECK(railvib::worker_count(4, 0) == 1);
+  CHECK(railvib::worker_count(0, 1000) >= 1);
+}
