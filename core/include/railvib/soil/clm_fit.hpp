@@ -12,7 +12,7 @@
 // sleepers but the direct term dominates the receptance; these weights give
 // the smallest receptance error on the Mévergnies case, docs/soil.md).
 // Solver: Levenberg–Marquardt on scaled parameters, from a few starts, with
-// the passivity bounds d_c ≥ −d_f/4 and k_c ≥ −k_f/4 (foundations/clm/clm.cpp)
+// the passivity bounds d_c ≥ −d_f/4 and k_c ≥ −k_f/4 (railvib/plugin/clm.hpp)
 // enforced by projection. An unconstrained fit is run as well; when it is
 // better and not passive, the report says so and the passive one is kept.
 #include <complex>
