@@ -51,8 +51,7 @@ int run_freefield(int argc, char** argv) {
   if (synthetic == !forces_file.empty()) throw po::error("give exactly one of --forces FILE and --synthetic");
   const Study study = load_study(args.study, args.overrides);
   const auto& tc = study.require_track();
-  if (!study.soil) throw InputError(study.document->root().where(), "soil", "this command needs a [soil] section");
-  const auto& sc = *study.soil;
+  const auto& sc = study.require_soil();
   if (sc.receivers_m.empty()) throw InputError(sc.where, "soil.receivers", "missing: this command needs receiver distances");
   soil::Footprint fp{tc.sleeper_length_m, tc.sleeper_width_m};
   if (!(fp.length_m > 0 && fp.width_m > 0)) {

@@ -33,8 +33,7 @@ int run_soil(int argc, char** argv) {
     return 0;
   }
   const Study study = load_study(args.study, args.overrides);
-  if (!study.soil) throw InputError(study.document->root().where(), "soil", "this command needs a [soil] section");
-  const auto& soil = *study.soil;
+  const auto& soil = study.require_soil();
   if (soil.greens_frequencies_hz.empty()) throw InputError(soil.where, "soil.greens_frequencies", "missing: `railvib soil` needs the frequency grid");
   if (soil.greens_distances_m.empty()) throw InputError(soil.where, "soil.greens_distances", "missing: `railvib soil` needs the distance grid");
 
@@ -60,7 +59,10 @@ int run_soil(int argc, char** argv) {
   }
 
   if (study.foundation && study.foundation->model == "impedance-fitted") {
-    const auto spec = soil::clm_fit_spec_from_parameters(study.foundation->parameters);
+    // The fit itself, once: the plugin would fit again and keep only the parameters.
+    const auto& parameters = study.foundation->parameters;
+    const auto spec = soil::clm_fit_spec(parameters, study.plugin_context());
+    parameters.require_all_used();
     const auto fit = soil::fit_clm(spec);
     soil::write_clm_fit(fit, out.file("clm_fit.csv"), out.file("clm_fit.toml"));
     std::cout << soil::describe(fit);

@@ -15,8 +15,8 @@
 
 namespace {
 
-railvib::plugin::ClmParameters fitted(const railvib::Parameters& p) {
-  const auto spec = railvib::soil::clm_fit_spec_from_parameters(p);
+railvib::plugin::ClmParameters fitted(const railvib::Parameters& p, const railvib::PluginContext& context) {
+  const auto spec = railvib::soil::clm_fit_spec(p, context);
   railvib::soil::ClmFit fit;
   try {
     fit = railvib::soil::fit_clm(spec);
@@ -29,7 +29,8 @@ railvib::plugin::ClmParameters fitted(const railvib::Parameters& p) {
 
 class ImpedanceFitted final : public railvib::plugin::ClmFoundation {
  public:
-  explicit ImpedanceFitted(const railvib::Parameters& p) : ClmFoundation(fitted(p)) {}
+  ImpedanceFitted(const railvib::Parameters& p, const railvib::PluginContext& context)
+      : ClmFoundation(fitted(p, context)) {}
 };
 
 }  // namespace

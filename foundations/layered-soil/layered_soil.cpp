@@ -10,9 +10,9 @@
 // time simulation refuses it (supports_time_domain() is false).
 //
 // Study keys ([foundation], model = "layered-soil"): `tolerance` (relative
-// accuracy of the wavenumber integration, default 1e-4). The soil comes
-// from [soil] and the footprint from [track.sleeper] length, width, which
-// the host passes under the reserved soil.* / track.* keys.
+// accuracy of the wavenumber integration, default 1e-4). The soil ([soil])
+// and the footprint ([track.sleeper] length, width) come from the host's
+// PluginContext.
 // Transition zones: Z becomes D^½ Z D^½ (D = diag of the support scale), a
 // congruence that keeps it passive.
 #include <cmath>
@@ -22,18 +22,16 @@
 
 #include <railvib/plugin/foundation.hpp>
 #include <railvib/soil/footprint.hpp>
-#include <railvib/soil/host_parameters.hpp>
 
 namespace {
 
 class LayeredSoilFoundation final : public railvib::Foundation {
  public:
-  explicit LayeredSoilFoundation(const railvib::Parameters& p) {
-    auto layers = railvib::soil::layers_from_parameters(p);
-    if (!layers) p.fail("model", "layered-soil needs the study's [soil] section (layers)");
-    layers_ = *layers;
-    footprint_.length_m = p.number_or("track.sleeper_length", 0);
-    footprint_.width_m = p.number_or("track.sleeper_width", 0);
+  LayeredSoilFoundation(const railvib::Parameters& p, const railvib::PluginContext& context) {
+    if (context.soil_layers.empty()) p.fail("model", "layered-soil needs the study's [soil] section (layers)");
+    layers_ = context.soil_layers;
+    footprint_.length_m = context.sleeper_length_m;
+    footprint_.width_m = context.sleeper_width_m;
     if (!(footprint_.length_m > 0 && footprint_.width_m > 0)) {
       p.fail("model", "layered-soil needs the sleeper footprint on the soil: [track.sleeper] length and width");
     }

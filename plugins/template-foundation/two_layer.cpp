@@ -6,7 +6,10 @@
 // the ballast acts). It shows the whole contract of railvib::Foundation:
 // read and check parameters in the constructor (throw InputError through
 // Parameters::fail), describe the DOFs, add symmetric M, C, K triplets,
-// honour the track's transition scaling, and export one descriptor.
+// honour the track's transition scaling, and export one descriptor. (A
+// foundation that needs the site's soil or footprint takes a second
+// constructor argument, `const railvib::PluginContext&`: see
+// foundations/layered-soil.)
 //
 // Study keys ([foundation], model = "two-layer"), per sleeper:
 //   mass_top kg, k_top N/m, c_top N s/m, mass_bottom kg, k_bottom N/m, c_bottom N s/m

@@ -72,7 +72,7 @@ Built build(const std::vector<std::string>& overrides = {}) {
   b.vehicle = std::make_shared<const vehicle::VehicleModel>(build_vehicle_model(vc.composition, vc.model, o));
   o.rigid_rail_hertz_n_m1_5 = vc.hertz_constant_n_m1_5;
   b.rigid = build_vehicle_model(vc.composition, vc.model, o);
-  b.track = std::make_shared<const track::TrackModel>(*b.study.track, b.study.foundation_model);
+  b.track = std::make_shared<const track::TrackModel>(*b.study.track, b.study.require_foundation());
   return b;
 }
 

@@ -151,3 +151,17 @@ TEST_CASE("Foundation parameters are checked by the plugin, unknown keys by the 
   CHECK_THROWS_WITH(loader.make_foundation("winkler", testing::params({{"c", 1e3}})), Contains("needs k"));
   CHECK(loader.make_foundation("winkler", testing::params({}))->dofs_per_sleeper() == 0);
 }
+
+TEST_CASE("A foundation reads the site from its typed context, not from its parameters", "[plugins]") {
+  unsetenv("RAILVIB_PLUGIN_PATH");
+  const PluginLoader loader;
+  CHECK_THROWS_WITH(loader.make_foundation("layered-soil", testing::params({})), Contains("needs the study's [soil]"));
+  auto track = testing::mevergnies_track();
+  CHECK_THROWS_WITH(loader.make_foundation("layered-soil", testing::params({}), foundation_context(track, {{0, 1e8, 0.3, 1800, 0.02}})),
+                    Contains("sleeper footprint"));
+  track.sleeper_length_m = 2.6;
+  track.sleeper_width_m = 0.3;
+  const auto f = loader.make_foundation("layered-soil", testing::params({}), foundation_context(track, {{0, 1e8, 0.3, 1800, 0.02}}));
+  CHECK(f->has_dynamic_stiffness());
+  CHECK_FALSE(f->supports_time_domain());
+}

@@ -50,7 +50,7 @@ TEST_CASE("impedance-fitted CLM beats the rigid subgrade against the layered-soi
   const double e_fit = max_db_error(fitted, ref), e_rigid = max_db_error(rigid, ref), e_t3 = max_db_error(table3, ref);
 
   const railvib::Study s = railvib::parse_study(study_text("model = \"impedance-fitted\""), "fit_test.toml");
-  const auto fit = railvib::soil::fit_clm(railvib::soil::clm_fit_spec_from_parameters(s.foundation->parameters));
+  const auto fit = railvib::soil::fit_clm(railvib::soil::clm_fit_spec(s.foundation->parameters, s.plugin_context()));
   std::cout << railvib::soil::describe(fit) << "  Table 3: m_f = 460 kg, k_f = 40 MN/m, d_f = 426 kN s/m, k_c = 63 MN/m, d_c = -73 kN s/m\n"
             << "  direct receptance vs layered-soil reference, max over 1-100 Hz: fitted " << e_fit << " dB, Table 3 CLM "
             << e_t3 << " dB, rigid subgrade " << e_rigid << " dB\n";
@@ -91,10 +91,10 @@ TEST_CASE("layered-soil refuses a time simulation and studies without a soil or 
   CHECK(why.find("frequency domain") != std::string::npos);
   std::string no_soil = study_text("model = \"layered-soil\"");
   no_soil.erase(no_soil.find("[soil]"), no_soil.find("[foundation]") - no_soil.find("[soil]"));
-  CHECK_THROWS_WITH(railvib::parse_study(no_soil, "x.toml"), Catch::Contains("needs the study's [soil]"));
+  CHECK_THROWS_WITH(railvib::parse_study(no_soil, "x.toml").require_foundation(), Catch::Contains("needs the study's [soil]"));
   std::string no_width = study_text("model = \"impedance-fitted\"");
   no_width.erase(no_width.find("width = 0.3"), 11);
-  CHECK_THROWS_WITH(railvib::parse_study(no_width, "x.toml"), Catch::Contains("sleeper footprint"));
+  CHECK_THROWS_WITH(railvib::parse_study(no_width, "x.toml").require_foundation(), Catch::Contains("sleeper footprint"));
 }
 
 TEST_CASE("[soil] input errors name the file, line and key") {

@@ -2,6 +2,8 @@
 // reported at its own file:line:column with the key and the reason.
 #include <catch2/catch.hpp>
 
+#include <stdlib.h>
+
 #include <fstream>
 #include <sstream>
 
@@ -34,9 +36,12 @@ int line_of(const std::string& text, const std::string& needle) {
   return -1;
 }
 
+// The error a command using every section would report: loading, then
+// making the [foundation] plugin (which checks its own keys).
 std::string error_of(const std::string& text, const std::vector<std::string>& overrides = {}) {
   try {
-    (void)parse_study(text, "s.toml", overrides);
+    const Study s = parse_study(text, "s.toml", overrides);
+    if (s.foundation) (void)s.require_foundation();
   } catch (const InputError& e) {
     return e.what();
   }
@@ -54,7 +59,7 @@ TEST_CASE("The Mévergnies examples load with the values of the paper's Table 3"
   CHECK(s.track->railpad.k_n_m == 120e6);
   CHECK(s.track->ballast.c_ns_m == 72e3);
   CHECK(s.foundation->model == "clm");
-  CHECK(s.foundation_model->dofs_per_sleeper() == 1);
+  CHECK(s.require_foundation()->dofs_per_sleeper() == 1);
   CHECK(s.receptance->frequencies_hz().size() == 400);
   CHECK(parse_study(example("winkler.toml"), "winkler.toml").foundation->model == "winkler");
 }
@@ -103,4 +108,14 @@ TEST_CASE("A receptance grid given in code names its bad field", "[study]") {
   CHECK_THROWS_WITH((ReceptanceConfig{.f_min_hz = -1}.validate()), Contains("ReceptanceConfig.f_min_hz"));
   CHECK_THROWS_WITH((ReceptanceConfig{.f_min_hz = 10, .f_max_hz = 5}.validate()), Contains("ReceptanceConfig.f_max_hz"));
   CHECK_THROWS_WITH((ReceptanceConfig{.f_step_hz = 1e-9}.validate()), Contains("ReceptanceConfig.f_step_hz"));
+}
+
+TEST_CASE("Loading a study makes no plugin: the foundation is made when a command needs it", "[study]") {
+  setenv("RAILVIB_PLUGIN_PATH", RAILVIB_TEST_PLUGIN_DIR, 1);
+  // A foundation plugin whose constructor always throws: loading must not call it.
+  const std::string text = replace(example("clm.toml"), "model = \"clm\"", "model = \"throws\"");
+  const Study s = parse_study(text, "s.toml");
+  CHECK(s.foundation->model == "throws");
+  CHECK_THROWS_WITH(s.require_foundation(), Contains("deliberate failure in the constructor"));
+  unsetenv("RAILVIB_PLUGIN_PATH");
 }

@@ -111,8 +111,8 @@ std::vector<PluginInfo> PluginLoader::list(std::vector<std::string>* problems) c
   return out;
 }
 
-std::shared_ptr<void> PluginLoader::make(plugin::Kind kind, const std::string& name,
-                                         const Parameters& parameters) const {
+std::shared_ptr<void> PluginLoader::make(plugin::Kind kind, const std::string& name, const Parameters& parameters,
+                                         const PluginContext& context) const {
   const char* kind_str = plugin::kind_name(static_cast<int>(kind));
   std::vector<std::string> tried;
   for (const auto& dir : path_) {
@@ -131,7 +131,7 @@ std::shared_ptr<void> PluginLoader::make(plugin::Kind kind, const std::string& n
     }
     void* object = nullptr;
     try {
-      object = d->create(&parameters);
+      object = d->create(&parameters, &context);
     } catch (const InputError& e) {
       // Rethrow a copy made by host code: the plugin's own exception object
       // must not outlive the library, which unwinding is about to unload.
@@ -163,15 +163,26 @@ std::shared_ptr<void> PluginLoader::make(plugin::Kind kind, const std::string& n
   throw PluginError(msg.str());
 }
 
-std::shared_ptr<Foundation> PluginLoader::make_foundation(const std::string& name, const Parameters& parameters) const {
-  auto obj = make(plugin::Kind::foundation, name, parameters);
+std::shared_ptr<Foundation> PluginLoader::make_foundation(const std::string& name, const Parameters& parameters,
+                                                         const PluginContext& context) const {
+  auto obj = make(plugin::Kind::foundation, name, parameters, context);
   // The object was made as a Foundation* (see RAILVIB_DEFINE_PLUGIN_).
   return std::shared_ptr<Foundation>(obj, static_cast<Foundation*>(obj.get()));
 }
 
 std::shared_ptr<Integrator> PluginLoader::make_integrator(const std::string& name, const Parameters& parameters) const {
-  auto obj = make(plugin::Kind::integrator, name, parameters);
+  auto obj = make(plugin::Kind::integrator, name, parameters, PluginContext{});
   return std::shared_ptr<Integrator>(obj, static_cast<Integrator*>(obj.get()));
+}
+
+PluginContext foundation_context(const track::TrackConfig& track, const std::vector<soil::Layer>& soil_layers) {
+  PluginContext c;
+  c.soil_layers = soil_layers;
+  c.sleepers = track.sleepers;
+  c.sleeper_spacing_m = track.spacing_m;
+  c.sleeper_length_m = track.sleeper_length_m;
+  c.sleeper_width_m = track.sleeper_width_m;
+  return c;
 }
 
 }  // namespace railvib

@@ -8,7 +8,7 @@
 #include <Eigen/Dense>
 
 #include <railvib/io/csv.hpp>
-#include <railvib/soil/host_parameters.hpp>
+#include <railvib/core/checks.hpp>
 
 namespace railvib::soil {
 
@@ -162,7 +162,22 @@ std::string fmt(double v) {
 
 }  // namespace
 
-ClmFitSpec clm_fit_spec_from_parameters(const Parameters& p) {
+void ClmFitSpec::validate() const {
+  checks::positive("ClmFitSpec.f_lo_hz", f_lo_hz);
+  if (!(f_hi_hz > f_lo_hz) || !std::isfinite(f_hi_hz)) throw InputError("ClmFitSpec.f_hi_hz", "must be greater than f_lo_hz");
+  checks::between("ClmFitSpec.frequencies", frequencies, 3, 2000);
+  checks::positive("ClmFitSpec.spacing_m", spacing_m);
+  if (!target_csv.empty()) return;
+  if (layers.empty()) throw InputError("ClmFitSpec.layers", "no soil (and no target CSV) to fit to");
+  for (std::size_t i = 0; i < layers.size(); ++i) {
+    const auto r = layer_problem(layers[i], i, layers.size());
+    if (!r.field.empty()) throw InputError("ClmFitSpec.layers[" + std::to_string(i) + "]." + r.field, r.reason);
+  }
+  checks::positive("ClmFitSpec.footprint.length_m", footprint.length_m);
+  checks::positive("ClmFitSpec.footprint.width_m", footprint.width_m);
+}
+
+ClmFitSpec clm_fit_spec(const Parameters& p, const PluginContext& context) {
   ClmFitSpec s;
   if (p.has("band")) {
     const auto b = p.numbers("band");
@@ -173,7 +188,7 @@ ClmFitSpec clm_fit_spec_from_parameters(const Parameters& p) {
   const auto nf = p.integer_or("frequencies", 24);
   if (nf < 3 || nf > 2000) p.fail("frequencies", "must be between 3 and 2000");
   s.frequencies = static_cast<int>(nf);
-  s.spacing_m = p.number_or("track.spacing", 0.6);
+  if (context.sleeper_spacing_m > 0) s.spacing_m = context.sleeper_spacing_m;
   const std::string target = p.string_or("target", "");
   if (!target.empty()) {
     std::filesystem::path path(target);
@@ -185,11 +200,10 @@ ClmFitSpec clm_fit_spec_from_parameters(const Parameters& p) {
     s.target_csv = path;
     return s;
   }
-  auto layers = layers_from_parameters(p);
-  if (!layers) p.fail("model", "impedance-fitted needs the study's [soil] layers (or a `target` CSV)");
-  s.layers = *layers;
-  s.footprint.length_m = p.number_or("track.sleeper_length", 0);
-  s.footprint.width_m = p.number_or("track.sleeper_width", 0);
+  if (context.soil_layers.empty()) p.fail("model", "impedance-fitted needs the study's [soil] layers (or a `target` CSV)");
+  s.layers = context.soil_layers;
+  s.footprint.length_m = context.sleeper_length_m;
+  s.footprint.width_m = context.sleeper_width_m;
   if (!(s.footprint.length_m > 0 && s.footprint.width_m > 0)) {
     p.fail("model", "impedance-fitted needs the sleeper footprint: [track.sleeper] length and width");
   }
@@ -197,6 +211,7 @@ ClmFitSpec clm_fit_spec_from_parameters(const Parameters& p) {
 }
 
 ClmFit fit_clm(const ClmFitSpec& spec) {
+  spec.validate();
   ClmFit out;
   out.spec = spec;
   const Target t = build_target(spec, out.frequency_hz);

@@ -24,12 +24,4 @@ LayerProblem layer_problem(const Layer& l, std::size_t i, std::size_t n) {
   return {field, s.str()};
 }
 
-void check_layers(const std::vector<Layer>& layers, const SourceLocation& where, const std::string& key) {
-  if (layers.empty()) throw InputError(where, key, "needs at least the half-space (one layer without thickness)");
-  for (std::size_t i = 0; i < layers.size(); ++i) {
-    const auto r = layer_problem(layers[i], i, layers.size());
-    if (!r.field.empty()) throw InputError(where, key, r.reason);
-  }
-}
-
 }  // namespace railvib::soil

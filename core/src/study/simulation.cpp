@@ -13,8 +13,7 @@ SimulationResult simulate(const Study& study) {
   const auto& tc = study.require_track();
   const auto foundation = study.require_foundation();
   const auto& vc = study.require_vehicle();
-  if (!study.simulation) throw InputError(study.document->root().where(), "simulation", "this command needs a [simulation] section");
-  const SimulationConfig& sc = *study.simulation;
+  const SimulationConfig& sc = study.require_simulation();
   std::string why;
   if (!foundation->supports_time_domain(&why)) {
     throw InputError(study.foundation->where, "foundation.model",

@@ -2,7 +2,6 @@
 
 #include <cmath>
 
-#include <railvib/soil/host_parameters.hpp>
 #include <railvib/core/checks.hpp>
 #include <railvib/study/sections.hpp>
 
@@ -62,8 +61,6 @@ Study read(std::shared_ptr<study::Document> doc) {
     f.model = t->string("model");
     f.where = t->where("model");
     f.parameters = t->parameters({"model"});
-    soil::add_host_parameters(s.soil ? &*s.soil : nullptr, s.track ? &*s.track : nullptr, f.parameters);
-    s.foundation_model = s.plugin_loader().make_foundation(f.model, f.parameters);
     s.foundation = std::move(f);
   }
   root.finish();
@@ -80,22 +77,32 @@ Study parse_study(const std::string& text, const std::string& name, const std::v
   return read(study::Document::parse(text, name, overrides));
 }
 
-const track::TrackConfig& Study::require_track() const {
-  if (!track) throw InputError(document->root().where(), "track", "this command needs a [track] section");
-  return *track;
-}
-const ReceptanceConfig& Study::require_receptance() const {
-  if (!receptance) throw InputError(document->root().where(), "receptance", "this command needs a [receptance] section");
-  return *receptance;
-}
-std::shared_ptr<const Foundation> Study::require_foundation() const {
-  if (!foundation_model) throw InputError(document->root().where(), "foundation", "this command needs a [foundation] section");
-  return foundation_model;
+namespace {
+
+template <class T>
+const T& required(const std::optional<T>& section, const Study& s, const char* name) {
+  if (!section) throw InputError(s.document->root().where(), name, std::string("this command needs a [") + name + "] section");
+  return *section;
 }
 
-const vehicle::VehicleConfig& Study::require_vehicle() const {
-  if (!vehicle) throw InputError(document->root().where(), "vehicle", "this command needs a [vehicle] section");
-  return *vehicle;
+}  // namespace
+
+const track::TrackConfig& Study::require_track() const { return required(track, *this, "track"); }
+const ReceptanceConfig& Study::require_receptance() const { return required(receptance, *this, "receptance"); }
+const vehicle::VehicleConfig& Study::require_vehicle() const { return required(vehicle, *this, "vehicle"); }
+const soil::SoilConfig& Study::require_soil() const { return required(soil, *this, "soil"); }
+const SimulationConfig& Study::require_simulation() const { return required(simulation, *this, "simulation"); }
+
+PluginContext Study::plugin_context() const {
+  PluginContext c;
+  if (track) c = foundation_context(*track);
+  if (soil) c.soil_layers = soil->layers;
+  return c;
+}
+
+std::shared_ptr<const Foundation> Study::require_foundation() const {
+  const FoundationSpec& f = required(foundation, *this, "foundation");
+  return plugin_loader().make_foundation(f.model, f.parameters, plugin_context());
 }
 
 }  // namespace railvib

@@ -15,8 +15,10 @@
 #include <vector>
 
 #include <railvib/core/parameters.hpp>
+#include <railvib/plugin/context.hpp>
 #include <railvib/plugin/foundation.hpp>
 #include <railvib/plugin/integrator.hpp>
+#include <railvib/track/track_config.hpp>
 
 namespace railvib {
 
@@ -39,10 +41,11 @@ class PluginLoader {
   /// look like plugins but fail to load are described in `problems`.
   [[nodiscard]] std::vector<PluginInfo> list(std::vector<std::string>* problems = nullptr) const;
 
-  /// Makes a foundation / integrator from its study-file section. Parameter
-  /// errors come back as InputError; load errors as PluginError.
-  [[nodiscard]] std::shared_ptr<Foundation> make_foundation(const std::string& name,
-                                                            const Parameters& parameters) const;
+  /// Makes a foundation / integrator from its study-file section (and what
+  /// is known of the site, for a foundation). Parameter errors come back as
+  /// InputError; load errors and broken plugins as PluginError.
+  [[nodiscard]] std::shared_ptr<Foundation> make_foundation(const std::string& name, const Parameters& parameters,
+                                                            const PluginContext& context = {}) const;
   [[nodiscard]] std::shared_ptr<Integrator> make_integrator(const std::string& name,
                                                             const Parameters& parameters) const;
 
@@ -53,9 +56,14 @@ class PluginLoader {
   [[nodiscard]] static std::string file_name(const std::string& name);
 
  private:
-  [[nodiscard]] std::shared_ptr<void> make(plugin::Kind kind, const std::string& name,
-                                           const Parameters& parameters) const;
+  [[nodiscard]] std::shared_ptr<void> make(plugin::Kind kind, const std::string& name, const Parameters& parameters,
+                                           const PluginContext& context) const;
   std::vector<std::filesystem::path> path_;
 };
+
+/// The context of a foundation under `track` on the soil `soil_layers`
+/// (top to bottom, half-space last; empty: no soil known).
+[[nodiscard]] PluginContext foundation_context(const track::TrackConfig& track,
+                                               const std::vector<soil::Layer>& soil_layers = {});
 
 }  // namespace railvib

@@ -21,6 +21,7 @@
 #include <vector>
 
 #include <railvib/core/parameters.hpp>
+#include <railvib/plugin/context.hpp>
 #include <railvib/soil/clm_chain.hpp>
 #include <railvib/soil/footprint.hpp>
 #include <railvib/soil/layered_soil.hpp>
@@ -38,6 +39,11 @@ struct ClmFitSpec {
   /// CSV of frequency_hz,direct_re,direct_im[,cross_re,cross_im]: the
   /// flexibility [m/N] of a footprint (direct) and to its neighbour (cross).
   std::filesystem::path target_csv;
+
+  /// Throws InputError naming the field ("ClmFitSpec.f_hi_hz"): 0 < f_lo <
+  /// f_hi, 3–2000 frequencies, spacing > 0 and, without a target, valid
+  /// layers and a footprint.
+  void validate() const;
 };
 
 struct ClmFit {
@@ -55,12 +61,12 @@ struct ClmFit {
 
 /// Reads [foundation] keys of "impedance-fitted": `band = [f_lo, f_hi]` Hz
 /// (default [1, 100]), `frequencies` (default 24), `target` (CSV path,
-/// relative to the study's folder), and the host's reserved soil.* / track.*
-/// keys (layered_soil.hpp). Without `target` the study needs [soil] and the
-/// sleeper footprint ([track.sleeper] length, width).
-[[nodiscard]] ClmFitSpec clm_fit_spec_from_parameters(const Parameters& p);
+/// relative to the study's folder); the soil, the sleeper spacing and the
+/// footprint come from `context`. Without `target` the study needs [soil] and
+/// the sleeper footprint ([track.sleeper] length, width).
+[[nodiscard]] ClmFitSpec clm_fit_spec(const Parameters& p, const PluginContext& context);
 
-/// Fits; throws NumericalError when no passive fit exists.
+/// Fits (checks `spec` first); throws NumericalError when no passive fit exists.
 [[nodiscard]] ClmFit fit_clm(const ClmFitSpec& spec);
 
 /// Human-readable summary (parameters, errors, passivity note).

@@ -32,7 +32,4 @@ struct LayerProblem {
 };
 [[nodiscard]] LayerProblem layer_problem(const Layer& layer, std::size_t i, std::size_t n);
 
-/// Checks a layer list outside a study file (throws InputError at `where`).
-void check_layers(const std::vector<Layer>& layers, const SourceLocation& where, const std::string& key);
-
 }  // namespace railvib::soil

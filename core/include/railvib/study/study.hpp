@@ -3,6 +3,9 @@
 // Every section present is parsed and validated when the study is loaded,
 // so a typo anywhere fails every command, at its own file:line:column. A
 // module that adds a section adds one optional member and one reader call.
+// Plugins are made only when a command needs them: [foundation] and
+// [simulation.<integrator>] are checked by their plugin when it is made
+// (loading a study with model = "impedance-fitted" runs no fit).
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -45,19 +48,25 @@ struct Study {
   std::optional<FoundationSpec> foundation;
   std::optional<ReceptanceConfig> receptance;
   std::optional<vehicle::VehicleConfig> vehicle;  ///< [vehicle] (docs/vehicle.md)
-  std::optional<soil::SoilConfig> soil;  ///< [soil]; its layers also reach the [foundation] plugin (soil::add_host_parameters)
+  std::optional<soil::SoilConfig> soil;  ///< [soil]; its layers also reach the [foundation] plugin (plugin_context)
   std::optional<irregularity::IrregularityConfig> irregularity;  ///< [irregularity]
   std::optional<SimulationConfig> simulation;  ///< [simulation]
-  std::shared_ptr<const Foundation> foundation_model;  ///< made at load time (validates [foundation])
 
   [[nodiscard]] const std::filesystem::path& file() const { return document->file(); }
   [[nodiscard]] PluginLoader plugin_loader() const { return PluginLoader(plugin_path); }
+  /// What a foundation plugin is told of the site: the [soil] layers and the
+  /// [track] geometry, where the study has them.
+  [[nodiscard]] PluginContext plugin_context() const;
 
   /// The section, or an InputError naming the study file and the section.
   [[nodiscard]] const track::TrackConfig& require_track() const;
   [[nodiscard]] const ReceptanceConfig& require_receptance() const;
-  [[nodiscard]] std::shared_ptr<const Foundation> require_foundation() const;
   [[nodiscard]] const vehicle::VehicleConfig& require_vehicle() const;
+  [[nodiscard]] const soil::SoilConfig& require_soil() const;
+  [[nodiscard]] const SimulationConfig& require_simulation() const;
+  /// Makes the [foundation] plugin with the plugin context (a new object each
+  /// call); InputError when the study has no [foundation].
+  [[nodiscard]] std::shared_ptr<const Foundation> require_foundation() const;
 };
 
 /// Loads and validates a study; `overrides` are "dotted.key=value" strings.

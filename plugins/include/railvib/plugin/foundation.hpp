@@ -19,6 +19,11 @@
 //
 // A passive foundation has symmetric positive semi-definite M, C and K; a
 // foundation must refuse (InputError) parameters that are not passive.
+//
+// Its plugin makes it from the [foundation] parameters and, when its
+// constructor takes one, the host's PluginContext (context.hpp: the soil
+// layers and the sleeper footprint, typed). The host makes it only when a
+// command needs it. A CLM-type foundation derives from ClmFoundation (clm.hpp).
 #include <complex>
 #include <functional>
 #include <vector>
@@ -79,6 +84,7 @@ class Foundation {
 }  // namespace railvib
 
 /// Defines the plugin entry for a Foundation subclass TYPE constructible from
-/// `const railvib::Parameters&`.
+/// `const railvib::Parameters&`, or from `(const railvib::Parameters&, const
+/// railvib::PluginContext&)`.
 #define RAILVIB_FOUNDATION_PLUGIN(NAME, VERSION, SUMMARY, TYPE) \
   RAILVIB_DEFINE_PLUGIN_(::railvib::plugin::Kind::foundation, ::railvib::Foundation, NAME, VERSION, SUMMARY, TYPE)
