@@ -67,11 +67,8 @@ struct Built {
 Built build(const std::vector<std::string>& overrides = {}) {
   Built b{parse_study(study_text(), "one-car.toml", overrides), nullptr, nullptr, {}};
   const auto& vc = *b.study.vehicle;
-  vehicle::VehicleModelOptions o;
-  o.speed_m_s = vc.speed_m_s;
-  b.vehicle = std::make_shared<const vehicle::VehicleModel>(build_vehicle_model(vc.composition, vc.model, o));
-  o.rigid_rail_hertz_n_m1_5 = vc.hertz_constant_n_m1_5;
-  b.rigid = build_vehicle_model(vc.composition, vc.model, o);
+  b.vehicle = std::make_shared<const vehicle::VehicleModel>(build_vehicle_model(vc.composition, vc.model, {.speed_m_s = vc.speed_m_s}));
+  b.rigid = vehicle::on_rigid_rail(*b.vehicle, vc.hertz_constant_n_m1_5);
   b.track = std::make_shared<const track::TrackModel>(*b.study.track, b.study.require_foundation());
   return b;
 }

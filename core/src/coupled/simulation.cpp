@@ -5,10 +5,61 @@
 
 #include <Eigen/KLUSupport>
 
-#include <railvib/irregularity/irregularity_config.hpp>
+#include <railvib/core/checks.hpp>
 #include <railvib/vehicle/rigid_track.hpp>
 
 namespace railvib::coupled {
+
+void Problem::validate() const {
+  if (!track) throw InputError("Problem.track", "missing: a simulation needs a track");
+  std::string why;
+  if (!track->foundation().supports_time_domain(&why)) {
+    throw InputError("Problem.track.foundation", "cannot be used in a time simulation: " + why);
+  }
+  if (!vehicle) throw InputError("Problem.vehicle", "missing: a simulation needs a vehicle");
+  if (vehicle->wheelsets.empty()) throw InputError("Problem.vehicle", "a vehicle without wheelsets has no contact with the track");
+  if (vehicle->rigid_rail_hertz_n_m1_5 > 0) {
+    throw InputError("Problem.vehicle", "built on a rigid rail (VehicleModelOptions::rigid_rail_hertz_n_m1_5): the track is its rail here");
+  }
+  if (!(vehicle->speed_m_s > 0) || !std::isfinite(vehicle->speed_m_s)) {
+    throw InputError("Problem.vehicle.speed_m_s", "a simulation needs a speed > 0 (build the vehicle with VehicleModelOptions::speed_m_s)");
+  }
+  if (!(hertz_constant_n_m1_5 > 0) || !std::isfinite(hertz_constant_n_m1_5)) {
+    throw InputError("Problem.hertz_constant_n_m1_5", "a simulation needs a Hertz constant > 0");
+  }
+}
+
+void Options::validate() const {
+  checks::positive("Options.dt_s", dt_s);
+  checks::positive("Options.output_dt_s", output_dt_s);
+  const double ratio = output_dt_s / dt_s;
+  if (ratio < 1 - 1e-9 || std::abs(ratio - std::round(ratio)) > 1e-6 * ratio) {
+    throw InputError("Options.output_dt_s", "must be a whole multiple of dt (so that fixed-step schemes keep one step size)");
+  }
+  if (start_x_m) checks::finite("Options.start_x_m", *start_x_m);
+  if (duration_s) checks::positive("Options.duration_s", *duration_s);
+}
+
+void Options::validate(const Problem& problem) const {
+  validate();
+  const Passage p = passage(problem, *this);
+  if (!(p.duration_s > 0)) {
+    throw InputError("Options.start_x_m", "the whole train has left the flexible track before t = 0: nothing to simulate");
+  }
+}
+
+Passage passage(const Problem& problem, const Options& o) {
+  const auto& ws = problem.vehicle->wheelsets;
+  const double v = problem.speed_m_s();
+  const double train_length = ws.front().x_m - ws.back().x_m;
+  Passage p;
+  p.start_x_m = o.start_x_m.value_or(problem.track->flexible_begin_x() - 10.0);
+  p.duration_s = o.duration_s.value_or((problem.track->flexible_end_x() + 10.0 - (p.start_x_m - train_length)) / v);
+  p.samples = static_cast<std::size_t>(std::max(0.0, std::floor(p.duration_s / o.output_dt_s + 1e-9))) + 1;
+  p.x_begin_m = p.start_x_m - train_length;
+  p.x_end_m = p.start_x_m + v * p.duration_s;
+  return p;
+}
 
 int solve_static_equilibrium(CoupledSystem& system, double t, Eigen::VectorXd& q) {
   const int n = system.size();
@@ -42,6 +93,113 @@ int solve_static_equilibrium(CoupledSystem& system, double t, Eigen::VectorXd& q
     if (r.lpNorm<Eigen::Infinity>() <= 1e-9 * scale && (lambda * step).lpNorm<Eigen::Infinity>() <= 1e-13) return it;
   }
   throw NumericalError("static equilibrium of vehicle and track did not converge in 60 Newton iterations");
+}
+
+StaticStart start_at_static_equilibrium(const Problem& problem, CoupledSystem& system) {
+  // Start from the vehicle at rest on a rigid rail and the track unloaded,
+  // then solve the coupled statics.
+  StaticStart start;
+  IntegratorState& state = start.state;
+  state.t = 0;
+  state.q = Eigen::VectorXd::Zero(system.size());
+  state.q.head(system.vehicle_dofs()) =
+      vehicle::static_equilibrium(vehicle::on_rigid_rail(*problem.vehicle, problem.hertz_constant_n_m1_5)).q;
+  // Follow the rail profile with the wheelsets so that every wheel starts in
+  // contact (the primary suspensions take up the difference).
+  for (int w = 0; w < system.wheelsets(); ++w)
+    state.q[problem.vehicle->wheelsets[static_cast<std::size_t>(w)].dof] += system.profile().height(system.wheel_x(w, 0.0));
+  start.newton_iterations = solve_static_equilibrium(system, 0.0, state.q);
+  state.qd = Eigen::VectorXd::Zero(system.size());
+  state.qdd = Eigen::VectorXd::Zero(system.size());
+  return start;
+}
+
+RunSummary simulate(const Problem& problem, Integrator& integrator, const Options& options, Observer& observer) {
+  problem.validate();
+  options.validate(problem);
+  const Passage pass = passage(problem, options);
+  CoupledSystem system(problem.vehicle, problem.track, problem.profile, problem.hertz_constant_n_m1_5, problem.speed_m_s(),
+                       pass.start_x_m);
+  if (integrator.is_explicit()) {
+    Eigen::VectorXd probe = Eigen::VectorXd::Zero(system.size()), probe_qdd(system.size());
+    if (!system.acceleration(0.0, probe, probe, probe_qdd)) {
+      throw InputError("simulate.integrator",
+                       "is explicit but the mass matrix is singular (massless foundation DOFs): use newmark or hht");
+    }
+  }
+  RunSummary summary;
+  StaticStart start = start_at_static_equilibrium(problem, system);
+  IntegratorState& state = start.state;
+  summary.static_newton_iterations = start.newton_iterations;
+  integrator.initialize(system, state, options.dt_s);
+
+  observer.begin(system, pass.samples);
+  const auto nw = static_cast<std::size_t>(system.wheelsets());
+  std::vector<double> gf(static_cast<std::size_t>(system.track().sleepers())), cf(nw), wx(nw);
+  auto emit = [&](std::size_t k) {
+    system.ground_forces(state.q, state.qd, gf);
+    for (std::size_t w = 0; w < nw; ++w) {
+      cf[w] = system.contact_force(static_cast<int>(w), state.t, state.q);
+      wx[w] = system.wheel_x(static_cast<int>(w), state.t);
+    }
+    for (double v : gf)
+      if (!std::isfinite(v)) {
+        std::ostringstream m;
+        m << "non-finite ground force at t = " << state.t << " s";
+        throw NumericalError(m.str());
+      }
+    observer.sample(Sample{k, state.t, gf, cf, wx, &state});
+    ++summary.samples;
+    if (options.progress) options.progress(k + 1, pass.samples);
+  };
+  emit(0);
+  std::string why;
+  for (std::size_t k = 1; k < pass.samples; ++k) {
+    const double t_target = static_cast<double>(k) * options.output_dt_s;
+    while (state.t < t_target - 1e-9 * options.dt_s) {
+      if (!integrator.step(system, state, t_target, why)) {
+        std::ostringstream m;
+        m << "simulation stopped at t = " << state.t << " s: " << why;
+        throw NumericalError(m.str());
+      }
+      ++summary.steps;
+    }
+    state.t = t_target;  // remove round-off drift of the sum of steps
+    emit(k);
+  }
+  return summary;
+}
+
+SimulationResult simulate(const Problem& problem, Integrator& integrator, const Options& options) {
+  Recorder recorder;
+  const RunSummary s = simulate(problem, integrator, options, recorder);
+  SimulationResult r = std::move(recorder.result());
+  r.steps = s.steps;
+  r.static_newton_iterations = s.static_newton_iterations;
+  r.speed_m_s = problem.speed_m_s();
+  return r;
+}
+
+void Recorder::begin(const CoupledSystem& system, std::size_t samples) {
+  result_ = {};
+  const auto nw = static_cast<std::size_t>(system.wheelsets());
+  result_.time_s.reserve(samples);
+  result_.ground_force_n.assign(samples, std::vector<double>(static_cast<std::size_t>(system.track().sleepers())));
+  result_.contact_force_n.assign(samples, std::vector<double>(nw));
+  result_.wheel_x_m.assign(samples, std::vector<double>(nw));
+}
+
+void Recorder::sample(const Sample& s) {
+  const std::size_t k = result_.time_s.size();
+  if (k >= result_.ground_force_n.size()) {  // more samples than announced: grow
+    result_.ground_force_n.emplace_back(s.ground_force_n.size());
+    result_.contact_force_n.emplace_back(s.contact_force_n.size());
+    result_.wheel_x_m.emplace_back(s.wheel_x_m.size());
+  }
+  result_.time_s.push_back(s.time_s);
+  std::copy(s.ground_force_n.begin(), s.ground_force_n.end(), result_.ground_force_n[k].begin());
+  std::copy(s.contact_force_n.begin(), s.contact_force_n.end(), result_.contact_force_n[k].begin());
+  std::copy(s.wheel_x_m.begin(), s.wheel_x_m.end(), result_.wheel_x_m[k].begin());
 }
 
 }  // namespace railvib::coupled

@@ -19,6 +19,13 @@ int Model::body_index(const std::string& name) const {
   return -1;
 }
 
+Model Model::with_force(std::shared_ptr<const Force> f) const {
+  if (!f) bad("null force");
+  Model m = *this;
+  m.forces_.push_back(std::move(f));
+  return m;
+}
+
 ModelBuilder::ModelBuilder(int dofs) {
   if (dofs < 1) bad("needs at least one coordinate");
   m_.dofs_ = dofs;

@@ -1,21 +1,21 @@
 #include <railvib/study/sections.hpp>
 
-#include <cmath>
+#include "validated.hpp"
 
 namespace railvib::study {
+
+const detail::FieldKeys kOptionsKeys{
+    "Options", {{"dt_s", "dt"}, {"output_dt_s", "output_dt"}, {"start_x_m", "start_x"}, {"duration_s", "duration"}}};
 
 SimulationConfig read_simulation(const Table& t) {
   SimulationConfig c;
   c.integrator = t.string_or("integrator", c.integrator);
   c.where_integrator = t.where("integrator");
-  c.dt_s = t.positive_or("dt", c.dt_s);
-  c.output_dt_s = t.positive_or("output_dt", c.output_dt_s);
-  const double ratio = c.output_dt_s / c.dt_s;
-  if (ratio < 1 - 1e-9 || std::abs(ratio - std::round(ratio)) > 1e-6 * ratio) {
-    t.fail("output_dt", "must be a whole multiple of dt (so that fixed-step schemes keep one step size)");
-  }
-  c.start_x_m = t.optional_number("start_x");
-  if (t.has("duration")) c.duration_s = t.positive("duration");
+  auto& o = c.options;
+  o.dt_s = t.number_or("dt", o.dt_s);
+  o.output_dt_s = t.number_or("output_dt", o.output_dt_s);
+  o.start_x_m = t.optional_number("start_x");
+  o.duration_s = t.optional_number("duration");
   // The integrator's own table, e.g. [simulation.newmark]; absent: defaults.
   if (auto sub = t.optional_table(c.integrator)) {
     c.integrator_parameters = sub->parameters();
@@ -23,6 +23,7 @@ SimulationConfig read_simulation(const Table& t) {
     c.integrator_parameters = Parameters(t.qualified(c.integrator), t.where());
   }
   t.finish();
+  detail::validated(t, {kOptionsKeys}, [&] { o.validate(); });
   return c;
 }
 

@@ -72,6 +72,12 @@ class RigidRailContact final : public mb::Force {
   double k_;
 };
 
+std::shared_ptr<const RigidRailContact> rigid_rail(const std::vector<WheelsetInfo>& wheelsets, double k) {
+  std::vector<int> bodies;
+  for (const auto& w : wheelsets) bodies.push_back(w.body);
+  return std::make_shared<const RigidRailContact>(std::move(bodies), k);
+}
+
 }  // namespace
 
 void VehicleModelOptions::validate() const {
@@ -166,16 +172,24 @@ VehicleModel build_vehicle_model(const Composition& c, ModelKind kind, const Veh
     }
   }
   if (o.gravity) b.set_gravity({0, 0, -kGravity_m_s2});
-  if (o.rigid_rail_hertz_n_m1_5 > 0) {
-    std::vector<int> bodies;
-    for (const auto& w : vm.wheelsets) bodies.push_back(w.body);
-    b.add_force(std::make_shared<const RigidRailContact>(std::move(bodies), o.rigid_rail_hertz_n_m1_5));
-  }
+  if (o.rigid_rail_hertz_n_m1_5 > 0) b.add_force(rigid_rail(vm.wheelsets, o.rigid_rail_hertz_n_m1_5));
   vm.mb = std::move(b).build();
   // Wheelsets are created bogie by bogie along the train; order them strictly.
   std::stable_sort(vm.wheelsets.begin(), vm.wheelsets.end(), [](const WheelsetInfo& a, const WheelsetInfo& w) { return a.x_m > w.x_m; });
   for (const auto& body : vm.mb.bodies()) vm.total_mass_kg += body.mass_kg;
+  vm.speed_m_s = o.speed_m_s;
   vm.rigid_rail_hertz_n_m1_5 = o.rigid_rail_hertz_n_m1_5;
+  return vm;
+}
+
+VehicleModel on_rigid_rail(const VehicleModel& vehicle, double hertz_n_m1_5) {
+  checks::positive("hertz_n_m1_5", hertz_n_m1_5);
+  if (vehicle.rigid_rail_hertz_n_m1_5 > 0) {
+    throw InputError("VehicleModel.rigid_rail_hertz_n_m1_5", "the vehicle already rests on a rigid rail");
+  }
+  VehicleModel vm = vehicle;
+  vm.mb = vehicle.mb.with_force(rigid_rail(vm.wheelsets, hertz_n_m1_5));
+  vm.rigid_rail_hertz_n_m1_5 = hertz_n_m1_5;
   return vm;
 }
 

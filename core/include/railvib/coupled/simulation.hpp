@@ -1,22 +1,81 @@
 #pragma once
-// A coupled vehicle/track run: static equilibrium of vehicle + track under
-// gravity first (DESIGN §3: no drop-in transient), then time integration,
-// sampled every output_dt.
-#include <string>
-#include <vector>
+// A coupled vehicle/track run (paper §5): the vehicle starts in static
+// equilibrium of vehicle + track under gravity (DESIGN §3: no drop-in
+// transient), then the integrator advances the coupled system and every
+// output_dt the observer receives a sample.
+//
+//   coupled::Problem problem{track, vehicle, profile, 1e11};
+//   auto integrator = PluginLoader().make_integrator("newmark", {});
+//   coupled::Recorder recorder;
+//   coupled::simulate(problem, *integrator, {.dt_s = 2e-4}, recorder);
+//
+// Study files reach the same function through study/simulation.hpp.
+#include <cstddef>
+#include <functional>
+#include <optional>
 
 #include <railvib/coupled/coupled_system.hpp>
+#include <railvib/coupled/observer.hpp>
+#include <railvib/coupled/problem.hpp>
+#include <railvib/plugin/integrator.hpp>
 
 namespace railvib::coupled {
 
-struct SimulationResult {
-  std::vector<double> time_s;
-  std::vector<std::vector<double>> ground_force_n;   ///< [sample][sleeper], positive downward
-  std::vector<std::vector<double>> contact_force_n;  ///< [sample][wheelset], leading first
+/// How the run is integrated and sampled.
+struct Options {
+  double dt_s = 1e-4;         ///< time step (initial step of adaptive schemes)
+  double output_dt_s = 1e-3;  ///< sampling of the outputs, a whole multiple of dt_s
+  /// Leading wheelset at t = 0 [m]; default: 10 m before the flexible track
+  /// (on the rigid part).
+  std::optional<double> start_x_m{};
+  /// Default: until the last wheelset is 10 m past the flexible track.
+  std::optional<double> duration_s{};
+  /// Called after each sample with (samples done, samples in all); may throw
+  /// to stop the run.
+  std::function<void(std::size_t done, std::size_t total)> progress{};
+
+  /// Throws InputError naming the field ("Options.output_dt_s"): dt > 0,
+  /// output_dt a whole multiple of dt, duration > 0, a finite start.
+  void validate() const;
+  /// validate(), then the checks of these options against `problem` (a run
+  /// that has something to compute). The place for plausibility rules.
+  void validate(const Problem& problem) const;
+};
+
+/// The run the options resolve to for a problem.
+struct Passage {
+  double start_x_m = 0;     ///< leading wheelset at t = 0
+  double duration_s = 0;
+  std::size_t samples = 0;  ///< output samples, t = 0 included
+  double x_begin_m = 0;     ///< the wheels roll over [x_begin_m, x_end_m] (last
+  double x_end_m = 0;       ///< wheelset at t = 0 to the leading one at the end)
+};
+[[nodiscard]] Passage passage(const Problem& problem, const Options& options);
+
+struct RunSummary {
+  std::size_t samples = 0;
   int steps = 0;
   int static_newton_iterations = 0;
-  double speed_m_s = 0;
 };
+
+/// Runs `problem` with `integrator` (initialised here) and hands every
+/// sample to `observer`. Throws InputError for a bad problem or options (and
+/// for an explicit integrator on a singular mass matrix, key
+/// "simulate.integrator"), NumericalError when the static equilibrium or a
+/// step fails (with the time) or a ground force is not finite.
+RunSummary simulate(const Problem& problem, Integrator& integrator, const Options& options, Observer& observer);
+
+/// The same, keeping every sample.
+[[nodiscard]] SimulationResult simulate(const Problem& problem, Integrator& integrator, const Options& options);
+
+/// The state at t = 0 of `system` (made from `problem`) in static
+/// equilibrium: the vehicle at rest on a rigid rail, its wheelsets raised by
+/// the rail profile, then vehicle and track solved together under gravity.
+struct StaticStart {
+  IntegratorState state;
+  int newton_iterations = 0;
+};
+[[nodiscard]] StaticStart start_at_static_equilibrium(const Problem& problem, CoupledSystem& system);
 
 /// Static equilibrium r(q, 0, 0, t) = 0 by damped Newton from `q` (updated in
 /// place). Throws NumericalError when it does not converge.

@@ -51,6 +51,10 @@ class Model {
   /// Half-bandwidth of M: max |j − k| over structurally non-zero entries.
   [[nodiscard]] int mass_bandwidth() const noexcept { return bandwidth_; }
 
+  /// This model with one more applied force (the bodies, coordinates and
+  /// pattern are shared by value; nothing is rebuilt).
+  [[nodiscard]] Model with_force(std::shared_ptr<const Force> f) const;
+
  private:
   friend class ModelBuilder;
   int dofs_ = 0;

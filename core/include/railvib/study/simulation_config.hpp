@@ -1,6 +1,6 @@
 #pragma once
-// [simulation] of a study (DESIGN §5): how the coupled vehicle/track run is
-// integrated and sampled.
+// [simulation] of a study (DESIGN §5): which integrator plugin runs the
+// coupled vehicle/track system, and the run's options (coupled::Options).
 //
 //   integrator = "newmark"   integrator plugin; its own keys in [simulation.<name>]
 //   dt = 1e-4                s, time step (initial step for adaptive schemes)
@@ -9,21 +9,18 @@
 //                            before the flexible track, on the rigid part)
 //   duration = …             s, default: until the last wheelset is 10 m past
 //                            the flexible track
-#include <optional>
 #include <string>
 
 #include <railvib/core/parameters.hpp>
+#include <railvib/coupled/simulation.hpp>
 
 namespace railvib {
 
 struct SimulationConfig {
   std::string integrator = "newmark";
   SourceLocation where_integrator;
-  Parameters integrator_parameters;
-  double dt_s = 1e-4;
-  double output_dt_s = 1e-3;
-  std::optional<double> start_x_m;
-  std::optional<double> duration_s;
+  Parameters integrator_parameters;  ///< [simulation.<integrator>], checked by the plugin
+  coupled::Options options;
 };
 
 }  // namespace railvib

@@ -45,11 +45,18 @@ struct VehicleModel {
   std::vector<WheelsetInfo> wheelsets;  ///< leading first
   std::vector<std::string> dof_names;   ///< "power-car-1.bounce", "jacobs-3.pitch", …
   double total_mass_kg = 0;
+  double speed_m_s = 0;                ///< as built: the bodies move along +x at this speed
   double rigid_rail_hertz_n_m1_5 = 0;  ///< as built (0: no rail)
 };
 
 /// Checks `c` with validate() and `o` (InputError on either) and builds the model.
 [[nodiscard]] VehicleModel build_vehicle_model(const Composition& c, ModelKind kind, const VehicleModelOptions& o);
+
+/// The same vehicle resting on a rigid, smooth rail at z = 0 through the
+/// Hertz contact of each wheelset (N = 2·K_Hz·δ^{3/2}), as if built with
+/// rigid_rail_hertz_n_m1_5 = K_Hz: for the static equilibrium and the modes
+/// on a rigid track (rigid_track.hpp). `vehicle` must not rest on one yet.
+[[nodiscard]] VehicleModel on_rigid_rail(const VehicleModel& vehicle, double hertz_n_m1_5);
 
 /// Number of coordinates without building: C: 2 per carbody and bogie + 1 per
 /// wheelset; A: 1 per bogie + 1 per wheelset.
