@@ -44,6 +44,7 @@ include(RailvibPlugin)
 
 add_subdirectory(core)
 add_subdirectory(analysis)
+add_subdirectory(propagation)
 add_subdirectory(foundations)
 add_subdirectory(integrators)
 add_subdirectory(plugins)

@@ -18,6 +18,7 @@
 #include <railvib/analysis/spectrum.hpp>
 #include <railvib/analysis/third_octave.hpp>
 #include <railvib/analysis/time_series.hpp>
+#include <railvib/analysis/vibration_metrics.hpp>
 #include <railvib/core/error.hpp>
 #include <railvib/io/csv.hpp>
 #include <railvib/io/gnuplot.hpp>
@@ -340,10 +341,9 @@ void attenuation(const std::vector<an::TimeSeries>& all, const std::vector<doubl
   }
   std::vector<double> ppv, kbf;
   for (const auto& s : all) {
-    std::vector<double> v(s.values);
-    for (double& x : v) x *= u.to_mm_s;
-    ppv.push_back(an::ppv(v));
-    kbf.push_back(in_column(s, [&] { return an::din4150_kb(v, s.dt_s).kb_fmax; }));
+    const auto m = in_column(s, [&] { return an::vibration_metrics(s.values, s.dt_s, u.to_mm_s); });
+    ppv.push_back(m.ppv * u.to_mm_s);  // the unit's factor scales the peak exactly (rounding is monotone)
+    kbf.push_back(m.kb_fmax);
   }
   an::BornitzOptions bo;
   if (a.bornitz_n != "free") bo.fixed_n = parse_double(a.bornitz_n, "bornitz-n");

@@ -1,21 +1,21 @@
 // railvib freefield STUDY (--forces ground_forces.csv | --synthetic) -o DIR:
 // free-field vertical velocity at the [soil] receivers from per-sleeper
-// ground forces (free_field.hpp), with PPV, KB_Fmax and attenuation fits.
+// ground forces (railvib/propagation/free_field.hpp), with PPV, KB_Fmax and
+// attenuation fits.
 #include <chrono>
 #include <cmath>
 #include <iostream>
 
 #include <railvib/analysis/attenuation.hpp>
-#include <railvib/analysis/din4150.hpp>
-#include <railvib/analysis/metrics.hpp>
+#include <railvib/analysis/vibration_metrics.hpp>
 #include <railvib/io/csv.hpp>
 #include <railvib/io/output_dir.hpp>
 #include <railvib/soil/abaqus_loads.hpp>
 #include <railvib/soil/quasi_static_passage.hpp>
+#include <railvib/propagation/free_field.hpp>
 #include <railvib/study/study.hpp>
 
 #include "cli.hpp"
-#include "free_field.hpp"
 
 namespace railvib::cli {
 
@@ -26,7 +26,7 @@ int run_freefield(int argc, char** argv) {
   std::filesystem::path forces_file, axles_file;
   bool synthetic = false, abaqus = false;
   double speed_kmh = 300, dt = 1e-3, duration = 0;
-  FreeFieldOptions ff;
+  propagation::FreeFieldOptions ff;
   add_study_options(options, positional, args, "freefield-out");
   options.add_options()
     ("forces", po::value<std::filesystem::path>(&forces_file), "ground_forces.csv (time_s, sleeper_<index>; N, positive downward)")
@@ -84,7 +84,8 @@ int run_freefield(int argc, char** argv) {
   }
 
   const auto t0 = std::chrono::steady_clock::now();
-  const auto r = free_field_velocity(forces, sc.layers, fp, tc.spacing_m, tc.sleepers / 2, sc.receivers_m, ff);
+  const propagation::Site site{sc.layers, fp, tc.spacing_m, tc.sleepers / 2, sc.receivers_m};
+  const auto r = propagation::free_field_velocity(forces, site, ff);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   io::OutputDir out(args.output);
@@ -104,10 +105,9 @@ int run_freefield(int argc, char** argv) {
   {
     io::CsvWriter csv(out.file("metrics.csv"), {"receiver_m", "ppv_m_s", "kb_fmax"});
     for (std::size_t j = 0; j < r.velocity_m_s.size(); ++j) {
-      std::vector<double> mm(r.velocity_m_s[j]);
-      for (double& x : mm) x *= 1e3;
-      ppv.push_back(analysis::ppv(r.velocity_m_s[j]));
-      kb.push_back(analysis::din4150_kb(mm, forces.dt_s()).kb_fmax);
+      const auto m = analysis::vibration_metrics(r.velocity_m_s[j], forces.dt_s(), 1e3);
+      ppv.push_back(m.ppv);
+      kb.push_back(m.kb_fmax);
       csv.row({sc.receivers_m[j], ppv.back(), kb.back()});
       std::cout << "  receiver " << sc.receivers_m[j] << " m: PPV " << ppv.back() * 1e3 << " mm/s, KB_Fmax " << kb.back() << "\n";
     }

@@ -1,0 +1,170 @@
+#include <railvib/propagation/free_field.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <memory>
+#include <numbers>
+
+#include <railvib/analysis/fft.hpp>
+#include <railvib/core/checks.hpp>
+#include <railvib/core/parallel.hpp>
+#include <railvib/soil/greens.hpp>
+
+namespace railvib::propagation {
+
+namespace {
+
+using Complex = std::complex<double>;
+constexpr double kPi = std::numbers::pi;
+
+std::size_t even_fast_size(std::size_t n) {
+  std::size_t m = analysis::next_fast_size(n);
+  while (m % 2 != 0) m = analysis::next_fast_size(m + 1);
+  return m;
+}
+
+}  // namespace
+
+void Site::validate() const {
+  if (layers.empty()) throw InputError("Site.layers", "no soil layers");
+  for (std::size_t i = 0; i < layers.size(); ++i) {
+    const auto r = soil::layer_problem(layers[i], i, layers.size());
+    if (!r.field.empty()) throw InputError("Site.layers[" + std::to_string(i) + "]." + r.field, r.reason);
+  }
+  if (!footprint.is_point()) {
+    checks::positive("Site.footprint.length_m", footprint.length_m);
+    checks::positive("Site.footprint.width_m", footprint.width_m);
+  }
+  checks::positive("Site.spacing_m", spacing_m);
+  if (receivers_m.empty()) throw InputError("Site.receivers_m", "no receivers");
+  for (double r : receivers_m) checks::positive("Site.receivers_m", r);
+}
+
+void FreeFieldOptions::validate() const {
+  checks::positive("FreeFieldOptions.f_max_hz", f_max_hz);
+  checks::positive("FreeFieldOptions.impulse_s", impulse_s);
+  if (!(tolerance > 0 && tolerance < 0.1)) throw InputError("FreeFieldOptions.tolerance", "must be in (0, 0.1)");
+}
+
+FreeFieldModel::FreeFieldModel(Site site, std::vector<int> sleepers, std::size_t samples, double dt_s,
+                               FreeFieldOptions options)
+    : site_(std::move(site)), sleepers_(std::move(sleepers)), samples_(samples), dt_(dt_s), options_(options) {
+  site_.validate();
+  options_.validate();
+  if (samples_ < 2 || !(dt_ > 0) || !std::isfinite(dt_)) {
+    throw InputError("FreeFieldModel", "needs at least two uniform samples (a time step > 0)");
+  }
+  if (sleepers_.empty()) throw InputError("FreeFieldModel.sleepers", "no sleepers");
+  const std::size_t N = samples_;
+  const double dt = dt_;
+  f_max_ = std::min(options_.f_max_hz, 0.5 / dt);
+  n_fft_ = even_fast_size(N + static_cast<std::size_t>(std::ceil(options_.impulse_s / dt)));
+  df_ = 1.0 / (static_cast<double>(n_fft_) * dt);
+  q_ = static_cast<std::size_t>(std::max(1.0, std::floor(static_cast<double>(n_fft_) * dt / options_.impulse_s)));
+  dfc_ = static_cast<double>(q_) * df_;
+  M_ = static_cast<std::size_t>(std::ceil(1.05 * f_max_ / dfc_));
+  Lc_ = even_fast_size(2 * (M_ + 1));
+  Lf_ = q_ * Lc_;
+  K_ = static_cast<std::size_t>(std::floor(f_max_ / df_));
+
+  const std::size_t S = sleepers_.size(), R = site_.receivers_m.size();
+  std::vector<std::array<double, 2>> points;
+  points.reserve(S * R);
+  const double xc = site_.central_sleeper * site_.spacing_m;
+  for (std::size_t s = 0; s < S; ++s)
+    for (std::size_t j = 0; j < R; ++j) points.push_back({xc - sleepers_[s] * site_.spacing_m, site_.receivers_m[j]});
+
+  // 2. Coarse transfer functions, Hc[pair][m].
+  Hc_.assign(S * R, std::vector<Complex>(M_ + 1));
+  parallel_for(M_ + 1, worker_count(options_.threads, M_ + 1), Schedule::interleaved, [&](std::size_t m, int) {
+    const double f = soil::evaluated_frequency_hz(static_cast<double>(m) * dfc_);
+    const soil::LayeredSoil ls(site_.layers, 2 * kPi * f);
+    const auto h = soil::footprint_to_points_table(ls, site_.footprint, points, options_.tolerance);
+    for (std::size_t p = 0; p < h.size(); ++p) Hc_[p][m] = h[p];
+  });
+}
+
+bool FreeFieldModel::fits(const soil::GroundForces& forces) const {
+  return forces.sleeper == sleepers_ && forces.time_s.size() == samples_ && forces.force_n.size() == sleepers_.size() &&
+         std::abs(forces.dt_s() - dt_) <= 1e-9 * dt_;
+}
+
+FreeFieldResult FreeFieldModel::velocity(const soil::GroundForces& forces) const {
+  if (!fits(forces)) {
+    throw InputError("FreeFieldModel", "the forces do not fit this model (other sleepers, length or time step)");
+  }
+  const std::size_t N = samples_, S = sleepers_.size(), R = site_.receivers_m.size(), M = M_, K = K_;
+  const std::size_t Lc = Lc_, Lf = Lf_;
+  const double dt = dt_, df = df_;
+
+  // 1. Force spectra (continuous-transform estimate, N·s).
+  std::vector<std::vector<Complex>> F(S);
+  for (std::size_t s = 0; s < S; ++s) {
+    std::vector<double> x(forces.force_n[s]);
+    const double x0 = x.front();
+    for (double& v : x) v -= x0;
+    F[s] = analysis::fourier_transform(x, dt, n_fft_).values;
+  }
+
+  // 3. Interpolate each pair onto the fine grid and superpose. Each worker
+  // sums its own pairs (interleaved) into its partial spectra; the partials
+  // are added in worker order below.
+  const int workers = worker_count(options_.threads, S * R);
+  std::vector<std::vector<std::vector<Complex>>> partial(
+      static_cast<std::size_t>(workers), std::vector<std::vector<Complex>>(R, std::vector<Complex>(K + 1, 0.0)));
+  struct Ffts {
+    analysis::RealFft small, big;
+  };
+  std::vector<std::unique_ptr<Ffts>> ffts(static_cast<std::size_t>(workers));
+  parallel_for(S * R, workers, Schedule::interleaved, [&](std::size_t p, int t) {
+    auto& fw = ffts[static_cast<std::size_t>(t)];
+    if (!fw) fw = std::make_unique<Ffts>(Ffts{analysis::RealFft(Lc), analysis::RealFft(Lf)});
+    auto& U = partial[static_cast<std::size_t>(t)];
+    auto cb = fw->small.complex_buffer();
+    std::fill(cb.begin(), cb.end(), Complex(0));
+    for (std::size_t m = 0; m <= M; ++m) cb[m] = Hc_[p][m];
+    fw->small.inverse();
+    const auto h = fw->small.real_buffer();
+    auto rb = fw->big.real_buffer();
+    std::fill(rb.begin(), rb.end(), 0.0);
+    const double scale = 1.0 / static_cast<double>(Lc);
+    for (std::size_t i = 0; i < Lc / 2; ++i) rb[i] = h[i] * scale;
+    for (std::size_t i = Lc / 2; i < Lc; ++i) rb[Lf - Lc + i] = h[i] * scale;
+    fw->big.forward();
+    const auto Hf = fw->big.complex_buffer();
+    const std::size_t s = p / R, j = p % R;
+    for (std::size_t k = 0; k <= K; ++k) U[j][k] += Hf[k] * F[s][k];
+  });
+
+  FreeFieldResult out;
+  out.n_fft = n_fft_;
+  out.coarse_df_hz = dfc_;
+  out.coarse_frequencies = M + 1;
+  out.time_s = forces.time_s;
+  out.velocity_m_s.resize(R);
+  const double f_max = f_max_;
+  for (std::size_t j = 0; j < R; ++j) {
+    analysis::FourierTransform V;
+    V.df_hz = df;
+    V.n_fft = n_fft_;
+    V.values.assign(n_fft_ / 2 + 1, 0.0);
+    for (std::size_t k = 1; k <= K; ++k) {
+      Complex u = 0;
+      for (const auto& part : partial) u += part[j][k];
+      const double f = static_cast<double>(k) * df;
+      const double w = f <= 0.9 * f_max ? 1.0 : 0.5 * (1 + std::cos(kPi * (f - 0.9 * f_max) / (0.1 * f_max)));
+      V.values[k] = Complex(0, -2 * kPi * f) * u * w;
+    }
+    auto v = analysis::inverse_fourier_transform(V);
+    v.resize(N);
+    out.velocity_m_s[j] = std::move(v);
+  }
+  return out;
+}
+
+FreeFieldResult free_field_velocity(const soil::GroundForces& forces, const Site& site, const FreeFieldOptions& options) {
+  return FreeFieldModel(site, forces.sleeper, forces.time_s.size(), forces.dt_s(), options).velocity(forces);
+}
+
+}  // namespace railvib::propagation
