@@ -1,6 +1,10 @@
 #include "cli.hpp"
 
+#include <fstream>
 #include <iostream>
+
+#include <railvib/core/error.hpp>
+#include <railvib/io/gnuplot.hpp>
 
 namespace railvib::cli {
 
@@ -26,6 +30,21 @@ bool parse(int argc, char** argv, const std::string& usage, const std::string& d
   }
   po::notify(vm);
   return true;
+}
+
+void plot(io::OutputDir& out, const std::string& command, const std::string& name, const std::string& script) {
+  const auto gp_file = out.file(name + ".gp");
+  {
+    std::ofstream gp(gp_file);
+    gp << script;
+    if (!gp) throw InputError({gp_file.string(), 0, 0}, "", "cannot write this file");
+  }
+  std::string why;
+  if (!io::run_gnuplot(gp_file, out.staging(), why)) {
+    std::cerr << "railvib " << command << ": warning: " << name << ".png not made: " << why << "\n";
+  } else {
+    (void)out.file(name + ".png");
+  }
 }
 
 }  // namespace railvib::cli

@@ -9,6 +9,8 @@
 
 #include <boost/program_options.hpp>
 
+#include <railvib/io/output_dir.hpp>
+
 namespace railvib::cli {
 
 namespace po = boost::program_options;
@@ -35,5 +37,10 @@ void add_study_options(po::options_description& options, po::positional_options_
 /// Throws po::error on a usage error.
 bool parse(int argc, char** argv, const std::string& usage, const std::string& description,
            po::options_description& options, const po::positional_options_description& positional);
+
+/// A figure: writes `script` as NAME.gp into the output, runs gnuplot there
+/// and keeps NAME.png. Without gnuplot, or when it fails, the script stays
+/// and a warning names the figure on stderr ("railvib COMMAND: warning: …").
+void plot(io::OutputDir& out, const std::string& command, const std::string& name, const std::string& script);
 
 }  // namespace railvib::cli

@@ -120,20 +120,6 @@ Unit unit_of(const Args& a) {
   return u;
 }
 
-void plot(io::OutputDir& out, const std::string& name, const std::string& script) {
-  {
-    std::ofstream gp(out.file(name + ".gp"));
-    gp << script;
-    if (!gp) throw InputError({out.file(name + ".gp").string(), 0, 0}, "", "cannot write this file");
-  }
-  std::string why;
-  if (!io::run_gnuplot(out.file(name + ".gp"), out.staging(), why)) {
-    std::cerr << "railvib analyze: warning: " << name << ".png not made: " << why << "\n";
-  } else {
-    (void)out.file(name + ".png");
-  }
-}
-
 // The single-series analysis of DESIGN §6.
 void analyse_one(const an::TimeSeries& s, const Args& a, const Unit& u, io::OutputDir& out) {
   const double dt = s.dt_s;
@@ -239,10 +225,10 @@ void analyse_one(const an::TimeSeries& s, const Args& a, const Unit& u, io::Outp
   if (a.plot) {
     const std::string what = s.name + " (" + s.file.filename().string() + ")";
     const double f_plot = bands.back().upper_hz;
-    plot(out, "spectrum", an::plots::spectrum_script("spectrum.csv", "spectrum.png", "Amplitude spectrum of " + what, a.unit,
+    plot(out, "analyze", "spectrum", an::plots::spectrum_script("spectrum.csv", "spectrum.png", "Amplitude spectrum of " + what, a.unit,
                                                      f_plot, sp.bins() > 20000 ? an::plots::max_envelope(sp, f_plot, 4000)
                                                                                : std::vector<std::array<double, 2>>{}));
-    plot(out, "third_octave",
+    plot(out, "analyze", "third_octave",
          an::plots::third_octave_script("third_octave.csv", "third_octave.png",
                                         "One-third-octave bands of " + what + (a.bands == "filter-bank" ? " (filter bank)" : ""),
                                         u.level_label));
@@ -250,7 +236,7 @@ void analyse_one(const an::TimeSeries& s, const Args& a, const Unit& u, io::Outp
       // Draw ≤ ~20 000 points, never coarser than τ/4.
       const auto coarsest = static_cast<std::size_t>(std::max(1.0, std::floor(an::kKbTau_s / (4 * dt))));
       const std::size_t every = std::clamp<std::size_t>((kb.kb_f.size() + 19999) / 20000, 1, coarsest);
-      plot(out, "kb", an::plots::kb_script("kb.csv", "kb.png", "DIN 4150-2 weighted severity of " + what, kb.kb_fmax,
+      plot(out, "analyze", "kb", an::plots::kb_script("kb.csv", "kb.png", "DIN 4150-2 weighted severity of " + what, kb.kb_fmax,
                                            s.t0_s + kb.kb_fmax_time_s, every));
     }
   }
@@ -318,10 +304,10 @@ void compare(const std::vector<an::TimeSeries>& all, const Args& a, io::OutputDi
   }
   spc.close();
   if (a.plot) {
-    plot(out, "comparison",
+    plot(out, "analyze", "comparison",
          an::plots::comparison_script("comparison.csv", "comparison.png", "Comparison with " + names[c.base], names, c.base,
                                       a.unit));
-    plot(out, "comparison_spectra",
+    plot(out, "analyze", "comparison_spectra",
          an::plots::comparison_spectra_script("comparison_spectra.csv", "comparison_spectra.png",
                                               "Single-sided amplitude spectra (DC not shown)", names, a.unit,
                                               a.band_max));
@@ -386,7 +372,7 @@ void attenuation(const std::vector<an::TimeSeries>& all, const std::vector<doubl
       ymin = std::min(ymin, *std::min_element(y->begin(), y->end()));
       ymax = std::max(ymax, *std::max_element(y->begin(), y->end()));
     }
-    plot(out, "attenuation", an::plots::attenuation_script("attenuation.csv", "attenuation.png",
+    plot(out, "analyze", "attenuation", an::plots::attenuation_script("attenuation.csv", "attenuation.png",
                                                            "Attenuation with distance from the track: " + first.file.filename().string(),
                                                            ps, *dmin, *dmax, ymin, ymax));
   }

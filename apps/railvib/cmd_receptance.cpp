@@ -1,7 +1,7 @@
 // railvib receptance STUDY -o DIR: direct and cross track receptance.
 #include <cmath>
-#include <fstream>
 #include <iostream>
+#include <sstream>
 
 #include <railvib/io/csv.hpp>
 #include <railvib/io/gnuplot.hpp>
@@ -15,8 +15,8 @@ namespace railvib::cli {
 
 namespace {
 
-void write_plot(io::OutputDir& out, const std::string& title) {
-  std::ofstream gp(out.file("receptance.gp"));
+std::string plot_script(const std::string& title) {
+  std::ostringstream gp;
   gp << "# Track receptance (DESIGN section 3): magnitude in dB re 1 m/N and phase.\n"
         "set terminal pngcairo size 900,800 noenhanced font ',10'\n"
         "set output 'receptance.png'\n"
@@ -30,6 +30,7 @@ void write_plot(io::OutputDir& out, const std::string& title) {
         "plot 'receptance.csv' skip 1 using 1:(180/pi*atan2($3,$2)) with lines lw 2 title 'direct', \\\n"
         "     '' skip 1 using 1:(180/pi*atan2($5,$4)) with lines lw 2 dt 2 title 'cross'\n"
         "unset multiplot\n";
+  return gp.str();
 }
 
 }  // namespace
@@ -65,12 +66,7 @@ int run_receptance(int argc, char** argv) {
     csv.row(row, 5);
   }
   csv.close();
-  if (plot) {
-    write_plot(out, study.title + " - " + study.foundation->model + " foundation");
-    std::string why;
-    if (!io::run_gnuplot(out.file("receptance.gp"), out.staging(), why)) std::cerr << "railvib receptance: warning: " << why << "\n";
-    else (void)out.file("receptance.png");
-  }
+  if (plot) cli::plot(out, "receptance", "receptance", plot_script(study.title + " - " + study.foundation->model + " foundation"));
   out.commit();
   std::cout << "receptance: " << f.size() << " frequencies, " << model.dofs() << " track DOFs -> "
             << out.target().string() << "\n";

@@ -1,6 +1,6 @@
 // railvib simulate STUDY -o DIR: the coupled vehicle/track run.
-#include <fstream>
 #include <iostream>
+#include <sstream>
 
 #include <railvib/study/study.hpp>
 #include <railvib/io/csv.hpp>
@@ -28,8 +28,8 @@ void write_table(io::OutputDir& out, const std::string& name, const std::string&
   csv.close();
 }
 
-void write_plots(io::OutputDir& out, const std::string& title, int central_sleeper) {
-  std::ofstream gp(out.file("simulation.gp"));
+std::string plot_script(const std::string& title, int central_sleeper) {
+  std::ostringstream gp;
   const int col = central_sleeper + 2;
   gp << "set terminal pngcairo size 1000,800 noenhanced font ',10'\n"
         "set output 'simulation.png'\nset datafile separator ','\nset grid\n"
@@ -40,6 +40,7 @@ void write_plots(io::OutputDir& out, const std::string& title, int central_sleep
         "set xlabel 'time [s]'\nset ylabel 'contact force [kN]'\n"
         "plot 'contact_forces.csv' skip 1 using 1:($2/1e3) with lines lw 1.5 title 'wheelset 0 (leading)'\n"
         "unset multiplot\n";
+  return gp.str();
 }
 
 }  // namespace
@@ -67,12 +68,7 @@ int run_simulate(int argc, char** argv) {
   io::OutputDir out(args.output);
   write_table(out, "ground_forces.csv", "sleeper_", r.time_s, r.ground_force_n);
   write_table(out, "contact_forces.csv", "wheelset_", r.time_s, r.contact_force_n);
-  if (plot) {
-    write_plots(out, study.title, study.require_track().sleepers / 2);
-    std::string why;
-    if (!io::run_gnuplot(out.file("simulation.gp"), out.staging(), why)) std::cerr << "railvib simulate: warning: " << why << "\n";
-    else (void)out.file("simulation.png");
-  }
+  if (plot) cli::plot(out, "simulate", "simulation", plot_script(study.title, study.require_track().sleepers / 2));
   out.commit();
   std::cout << "simulate: " << r.steps << " steps, " << r.time_s.size() << " samples, static equilibrium in "
             << r.static_newton_iterations << " Newton iterations -> " << out.target().string() << "\n";
