@@ -28,7 +28,7 @@ set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
-find_package(SuiteSparse REQUIRED COMPONENTS KLU UMFPACK)
+find_package(SuiteSparse REQUIRED COMPONENTS KLU)
 find_package(tomlplusplus REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
@@ -45,6 +45,16 @@ include(RailvibPlugin)
 add_subdirectory(core)
 add_subdirectory(analysis)
 add_subdirectory(propagation)
+# railvib::railvib: every library and the facade header <railvib/railvib.hpp>.
+add_library(railvib_all INTERFACE)
+add_library(railvib::railvib ALIAS railvib_all)
+set_target_properties(railvib_all PROPERTIES EXPORT_NAME railvib)
+target_include_directories(railvib_all INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(railvib_all INTERFACE railvib_core railvib_analysis railvib_propagation)
+install(TARGETS railvib_all EXPORT railvibTargets)
+install(FILES include/railvib/railvib.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/railvib)
 add_subdirectory(foundations)
 add_subdirectory(integrators)
 add_subdirectory(plugins)
@@ -65,7 +75,8 @@ if(RAILVIB_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
-# CMake package: find_package(railvib) gives railvib::core and railvib::analysis.
+# CMake package: find_package(railvib) gives railvib::railvib (everything) and
+# railvib::core, railvib::analysis, railvib::propagation.
 include(CMakePackageConfigHelpers)
 set(RAILVIB_CMAKE_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/railvib)
 install(EXPORT railvibTargets NAMESPACE railvib:: DESTINATION ${RAILVIB_CMAKE_INSTALL_DIR})

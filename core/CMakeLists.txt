@@ -13,7 +13,7 @@ target_include_directories(railvib_core PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(railvib_core
   PUBLIC Eigen3::Eigen Threads::Threads
-  PRIVATE railvib_warnings tomlplusplus::tomlplusplus SuiteSparse::KLU SuiteSparse::UMFPACK PkgConfig::FFTW3 ${CMAKE_DL_LIBS})
+  PRIVATE railvib_warnings tomlplusplus::tomlplusplus SuiteSparse::KLU ${CMAKE_DL_LIBS})
 
 configure_file(${CMAKE_CURRENT_SOURCE_DIR}/version.hpp.in
   ${CMAKE_BINARY_DIR}/generated/include/railvib/version.hpp @ONLY)

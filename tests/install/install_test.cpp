@@ -1,9 +1,11 @@
 // An installed railvib is usable from outside: find_package(railvib) gives
-// railvib::core to a research code (examples/link-library), and the plugin
-// SDK builds an out-of-tree plugin (plugins/template-foundation) that the
-// installed program loads from RAILVIB_PLUGIN_PATH.
+// railvib::railvib to a research code (examples/link-library: the Thalys
+// passage in C++, built and run here), and the plugin SDK builds an
+// out-of-tree plugin (plugins/template-foundation) that the installed
+// program loads from RAILVIB_PLUGIN_PATH.
 #include <catch2/catch.hpp>
 
+#include <cstdio>
 #include <cstdlib>
 
 #include "support/cli_runner.hpp"
@@ -40,9 +42,24 @@ TEST_CASE("An installed railvib builds and runs an outside project and an out-of
                          log);
   INFO(slurp(log));
   REQUIRE(link_rc == 0);
-  const fs::path out = tmp.path / "link.csv";
-  REQUIRE(sh(q(link_build / "track_receptance") + " >" + q(out), tmp.path / "run.txt") == 0);
-  CHECK_THAT(slurp(out), Contains("frequency_hz,direct_db_re_1m_per_n") && Contains("\n1,-158."));
+  // The whole passage at dt = 2e-4 s and the free field at 9 m: the slowest
+  // step of this test, seconds, but the one that shows the library works.
+  const fs::path out = tmp.path / "link.txt";
+  const int run_rc = sh(q(link_build / "thalys_passage") + " >" + q(out), tmp.path / "run.txt");
+  INFO(slurp(tmp.path / "run.txt"));
+  REQUIRE(run_rc == 0);
+  const std::string printed = slurp(out);
+  INFO(printed);
+  double ppv = 0, kb = 0;
+  std::size_t steps = 0, samples = 0;
+  REQUIRE(std::sscanf(printed.c_str(), "%zu steps, %zu samples; at 9 m: PPV %lf mm/s, KB_Fmax %lf", &steps, &samples, &ppv, &kb) == 4);
+  // The default passage: 96.6 m of flexible rail, 10 m before and after it,
+  // and the preset's 189.44 m from the first to the last axle (DESIGN §4:
+  // 8.5 m ahead of the power-car centre, 180.94 m behind), at 83.33 m/s:
+  // 3.6725 s, sampled at 1 kHz (t = 0 included).
+  CHECK(samples == 3673);
+  CHECK(steps == 5 * (samples - 1));  // output every 5th step of 0.2 ms
+  CHECK((ppv > 0 && kb > 0));
 
   const fs::path plugin_build = tmp.path / "plugin";
   REQUIRE(sh(cmake + " -S " + q(fs::path(RAILVIB_SOURCE_DIR) / "plugins" / "template-foundation") + " -B " +

@@ -180,6 +180,18 @@ SimulationResult simulate(const Problem& problem, Integrator& integrator, const 
   return r;
 }
 
+soil::GroundForces to_ground_forces(const SimulationResult& r) {
+  soil::GroundForces f;
+  f.time_s = r.time_s;
+  const std::size_t n = r.ground_force_n.empty() ? 0 : r.ground_force_n.front().size();
+  f.force_n.assign(n, std::vector<double>(r.time_s.size()));
+  for (std::size_t s = 0; s < n; ++s) {
+    f.sleeper.push_back(static_cast<int>(s));
+    for (std::size_t k = 0; k < r.time_s.size(); ++k) f.force_n[s][k] = r.ground_force_n[k][s];
+  }
+  return f;
+}
+
 void Recorder::begin(const CoupledSystem& system, std::size_t samples) {
   result_ = {};
   const auto nw = static_cast<std::size_t>(system.wheelsets());

@@ -10,6 +10,7 @@
 
 #include <railvib/coupled/coupled_system.hpp>
 #include <railvib/plugin/integrator.hpp>
+#include <railvib/soil/ground_forces.hpp>
 
 namespace railvib::coupled {
 
@@ -44,6 +45,10 @@ struct SimulationResult {
   int static_newton_iterations = 0;
   double speed_m_s = 0;
 };
+
+/// The ground forces of a run, one column per sleeper (0..n−1), as the free
+/// field takes them (propagation/free_field.hpp).
+[[nodiscard]] soil::GroundForces to_ground_forces(const SimulationResult& result);
 
 /// Keeps every sample. Its storage is sized in begin(), so recording
 /// allocates nothing per sample.
