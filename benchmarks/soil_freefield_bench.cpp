@@ -9,7 +9,7 @@
 
 #include <railvib/host/plugin_loader.hpp>
 #include <railvib/propagation/free_field.hpp>
-#include <railvib/soil/quasi_static_passage.hpp>
+#include <railvib/track/quasi_static_passage.hpp>
 
 int main() {
   using clock = std::chrono::steady_clock;
@@ -20,7 +20,7 @@ int main() {
   railvib::Parameters clm("foundation", {});
   for (auto [k, v] : {std::pair{"mass", 460.0}, {"k", 40e6}, {"c", 426e3}, {"k_coupling", 63e6}, {"c_coupling", -73e3}}) clm.set(k, v);
   const railvib::track::TrackModel track(tc, railvib::PluginLoader().make_foundation("clm", clm));
-  const auto forces = railvib::soil::synthetic_ground_forces(track, railvib::soil::thalys_like_axles(), 300 / 3.6, 1e-3, 4.0);
+  const auto forces = railvib::track::synthetic_ground_forces(track, railvib::track::thalys_like_axles(), 300 / 3.6, 1e-3, 4.0);
   const railvib::propagation::Site site{{{2.7, 129e6, 0.3, 1600, 0.025}, {3.9, 227e6, 0.3, 2000, 0.025}, {0, 659e6, 0.3, 2000, 0.025}},
                                         {tc.sleeper_length_m, tc.sleeper_width_m},
                                         tc.spacing_m,

@@ -11,7 +11,7 @@
 #include <railvib/io/csv.hpp>
 #include <railvib/io/output_dir.hpp>
 #include <railvib/soil/abaqus_loads.hpp>
-#include <railvib/soil/quasi_static_passage.hpp>
+#include <railvib/track/quasi_static_passage.hpp>
 #include <railvib/propagation/free_field.hpp>
 #include <railvib/study/study.hpp>
 
@@ -69,13 +69,13 @@ int run_freefield(int argc, char** argv) {
       foundation = study.plugin_loader().make_foundation("winkler", Parameters("foundation", {}));
     }
     const track::TrackModel model(tc, foundation);
-    const auto axles = axles_file.empty() ? soil::thalys_like_axles() : soil::read_axles(axles_file);
+    const auto axles = axles_file.empty() ? track::thalys_like_axles() : track::read_axles(axles_file);
     const double v = speed_kmh / 3.6;
     double length = 0;
     for (const auto& a : axles) length = std::max(length, -a.x0_m);
     const double lead_in = 10;
     const double T = duration > 0 ? duration : (lead_in + model.flexible_end_x() + length + 10) / v;
-    forces = soil::synthetic_ground_forces(model, axles, v, dt, T, lead_in);
+    forces = track::synthetic_ground_forces(model, axles, v, dt, T, lead_in);
   } else {
     forces = soil::read_ground_forces(forces_file);
   }

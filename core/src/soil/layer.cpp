@@ -5,11 +5,6 @@
 
 namespace railvib::soil {
 
-double Layer::shear_speed_m_s() const { return std::sqrt(shear_modulus_pa() / rho_kg_m3); }
-double Layer::pressure_speed_m_s() const {
-  return std::sqrt(2 * shear_modulus_pa() * (1 - nu) / (1 - 2 * nu) / rho_kg_m3);
-}
-
 LayerProblem layer_problem(const Layer& l, std::size_t i, std::size_t n) {
   std::ostringstream s;
   const bool last = i + 1 == n;

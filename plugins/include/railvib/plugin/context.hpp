@@ -7,7 +7,7 @@
 // (host/plugin_loader.hpp: foundation_context()). Empty members: not known.
 #include <vector>
 
-#include <railvib/soil/layer.hpp>
+#include <railvib/plugin/soil_layer.hpp>
 
 namespace railvib {
 

@@ -25,6 +25,7 @@
 #include <cstddef>
 #include <vector>
 
+#include <railvib/core/error.hpp>
 #include <railvib/soil/footprint.hpp>
 #include <railvib/soil/ground_forces.hpp>
 #include <railvib/soil/layer.hpp>

@@ -1,4 +1,4 @@
-#include <railvib/soil/quasi_static_passage.hpp>
+#include <railvib/track/quasi_static_passage.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 #include <railvib/io/csv.hpp>
 #include <railvib/track/receptance.hpp>
 
-namespace railvib::soil {
+namespace railvib::track {
 
 std::vector<Axle> thalys_like_axles() {
   std::vector<Axle> a;
@@ -42,7 +42,7 @@ std::vector<Axle> read_axles(const std::filesystem::path& file) {
   return a;
 }
 
-GroundForces synthetic_ground_forces(const track::TrackModel& track, const std::vector<Axle>& axles, double speed,
+soil::GroundForces synthetic_ground_forces(const TrackModel& track, const std::vector<Axle>& axles, double speed,
                                      double dt, double duration, double lead_in) {
   const int n = track.sleepers();
   const int c = track.central_sleeper();
@@ -55,7 +55,7 @@ GroundForces synthetic_ground_forces(const track::TrackModel& track, const std::
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(track.dofs());
   for (int j = 0; j < epb; ++j) {
     const int dof = track.rail_w_dof(track.rail_node_above(c) + j);
-    const Eigen::VectorXd q = -track::static_deflection(track, dof);
+    const Eigen::VectorXd q = -static_deflection(track, dof);
     for (int s = 0; s < n; ++s) g[static_cast<std::size_t>(j)][static_cast<std::size_t>(s)] = track.ground_force(s, q, zero);
   }
   auto node_value = [&](long i, int s) {
@@ -68,7 +68,7 @@ GroundForces synthetic_ground_forces(const track::TrackModel& track, const std::
     return g[static_cast<std::size_t>(j)][static_cast<std::size_t>(src)];
   };
   const double x_begin = track.flexible_begin_x(), x_end = track.flexible_end_x();
-  GroundForces f;
+  soil::GroundForces f;
   const auto samples = static_cast<std::size_t>(std::floor(duration / dt + 1e-9)) + 1;
   f.time_s.resize(samples);
   for (int s = 0; s < n; ++s) f.sleeper.push_back(s);
@@ -91,4 +91,4 @@ GroundForces synthetic_ground_forces(const track::TrackModel& track, const std::
   return f;
 }
 
-}  // namespace railvib::soil
+}  // namespace railvib::track

@@ -10,7 +10,7 @@
 #include <railvib/soil/ground_forces.hpp>
 #include <railvib/track/track_model.hpp>
 
-namespace railvib::soil {
+namespace railvib::track {
 
 /// An axle of the passing train: position at t = 0 along +x [m] and its
 /// static load on the rail [N, downward].
@@ -31,8 +31,8 @@ struct Axle {
 /// Quasi-static ground forces of `axles` moving at `speed` over the track,
 /// sampled at dt for `duration` seconds. The train starts with its leading
 /// axle `lead_in_m` before the first sleeper.
-[[nodiscard]] GroundForces synthetic_ground_forces(const track::TrackModel& track, const std::vector<Axle>& axles,
+[[nodiscard]] soil::GroundForces synthetic_ground_forces(const TrackModel& track, const std::vector<Axle>& axles,
                                                    double speed_m_s, double dt_s, double duration_s,
                                                    double lead_in_m = 10.0);
 
-}  // namespace railvib::soil
+}  // namespace railvib::track
