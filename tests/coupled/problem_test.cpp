@@ -9,6 +9,8 @@
 #include <railvib/host/plugin_loader.hpp>
 #include <railvib/study/study.hpp>
 
+#include "support/coupled_fixtures.hpp"
+#include "support/input_errors.hpp"
 #include "support/track_fixtures.hpp"
 
 using namespace railvib;
@@ -17,17 +19,6 @@ using Catch::Matchers::Contains;
 namespace {
 
 constexpr double kSpeed = 300 / 3.6, kHertz = 1e11;
-
-// The power car of the paper's Table 1 alone, in code.
-vehicle::Composition power_car() {
-  vehicle::Composition c;
-  c.name = "power car";
-  c.bogie_types.push_back({"Y230A", 3261, 2870, 2009, {1.5, -1.5}, {2.09e6, 40e3}, {2.45e6, 40e3}, {}});
-  c.carbodies.push_back({"car", 26721, 1.15e6, 0.0, {}});
-  c.bogies.push_back({"front", 0, 7.0, {0}, {}});
-  c.bogies.push_back({"rear", 0, -7.0, {0}, {}});
-  return c;
-}
 
 track::TrackConfig short_track() {
   auto t = testing::mevergnies_track();
@@ -39,7 +30,7 @@ track::TrackConfig short_track() {
 coupled::Problem problem(vehicle::ModelKind kind = vehicle::ModelKind::C) {
   coupled::Problem p;
   p.track = std::make_shared<const track::TrackModel>(short_track(), testing::make_foundation("clm", testing::mevergnies_clm()));
-  p.vehicle = std::make_shared<const vehicle::VehicleModel>(vehicle::build_vehicle_model(power_car(), kind, {.speed_m_s = kSpeed}));
+  p.vehicle = std::make_shared<const vehicle::VehicleModel>(vehicle::build_vehicle_model(testing::power_car(), kind, {.speed_m_s = kSpeed}));
   p.hertz_constant_n_m1_5 = kHertz;
   return p;
 }
@@ -50,49 +41,12 @@ std::shared_ptr<Integrator> newmark() { return PluginLoader().make_integrator("n
 
 // The same passage as study text.
 std::string study_text() {
-  return "format = 1\n" + testing::mevergnies_track_toml(60, 8, false) + testing::mevergnies_clm_toml() + R"([vehicle]
-model = "C"
-speed_kmh = 300
-hertz_constant = 1.0e11
-[vehicle.composition]
-[[vehicle.composition.bogie_types]]
-name = "Y230A"
-mass = 3261
-pitch_inertia = 2870
-wheelset_mass = 2009
-wheelsets = [1.5, -1.5]
-primary = { k = 2.09e6, c = 40e3 }
-secondary = { k = 2.45e6, c = 40e3 }
-[[vehicle.composition.carbodies]]
-name = "car"
-mass = 26721
-pitch_inertia = 1.15e6
-x = 0.0
-[[vehicle.composition.bogies]]
-name = "front"
-type = "Y230A"
-x = 7.0
-carbodies = ["car"]
-[[vehicle.composition.bogies]]
-name = "rear"
-type = "Y230A"
-x = -7.0
-carbodies = ["car"]
-[simulation]
+  return "format = 1\n" + testing::mevergnies_track_toml(60, 8, false) + testing::mevergnies_clm_toml() +
+         testing::power_car_toml("300") + R"([simulation]
 dt = 2e-4
 output_dt = 2e-3
 duration = 0.3
 )";
-}
-
-template <class F>
-std::string error_key(F&& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.key();
-  }
-  return "(no error)";
 }
 
 }  // namespace
@@ -178,7 +132,7 @@ TEST_CASE("The static start balances the weight on the rail", "[coupled]") {
 
 TEST_CASE("Bad problems and options given in code are named", "[coupled]") {
   auto run = [](const coupled::Problem& p, const coupled::Options& o) {
-    return error_key([&] { (void)coupled::simulate(p, *newmark(), o); });
+    return testing::input_error_key([&] { (void)coupled::simulate(p, *newmark(), o); });
   };
   CHECK(run(problem(), {.dt_s = 0}) == "Options.dt_s");
   CHECK(run(problem(), {.dt_s = 1e-4, .output_dt_s = 1.5e-4}) == "Options.output_dt_s");
@@ -188,7 +142,7 @@ TEST_CASE("Bad problems and options given in code are named", "[coupled]") {
   p.hertz_constant_n_m1_5 = 0;
   CHECK(run(p, kOptions) == "Problem.hertz_constant_n_m1_5");
   p = problem();
-  p.vehicle = std::make_shared<const vehicle::VehicleModel>(vehicle::build_vehicle_model(power_car(), vehicle::ModelKind::A, {}));
+  p.vehicle = std::make_shared<const vehicle::VehicleModel>(vehicle::build_vehicle_model(testing::power_car(), vehicle::ModelKind::A, {}));
   CHECK(run(p, kOptions) == "Problem.vehicle.speed_m_s");
   p.vehicle = nullptr;
   CHECK(run(p, kOptions) == "Problem.vehicle");
@@ -203,5 +157,5 @@ TEST_CASE("Bad problems and options given in code are named", "[coupled]") {
   p = problem();
   p.track = std::make_shared<const track::TrackModel>(short_track(), testing::make_foundation("winkler", testing::params({{"k", 40e6}})));
   auto rk4 = PluginLoader().make_integrator("rk4", Parameters("simulation.rk4", {}));
-  CHECK(error_key([&] { (void)coupled::simulate(p, *rk4, kOptions); }) == "simulate.integrator");
+  CHECK(testing::input_error_key([&] { (void)coupled::simulate(p, *rk4, kOptions); }) == "simulate.integrator");
 }

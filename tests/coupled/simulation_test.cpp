@@ -11,6 +11,7 @@
 #include <railvib/vehicle/rigid_track.hpp>
 
 #include "support/cli_runner.hpp"
+#include "support/coupled_fixtures.hpp"
 #include "support/track_fixtures.hpp"
 
 using namespace railvib;
@@ -22,35 +23,7 @@ namespace {
 // Mévergnies track on the CLM foundation.
 std::string study_text(const std::string& extra = "") {
   return "format = 1\ntitle = \"one carriage\"\n" + testing::mevergnies_track_toml(60, 8, false) + testing::mevergnies_clm_toml() +
-         R"([vehicle]
-model = "C"
-speed_kmh = 18
-hertz_constant = 1.0e11
-[vehicle.composition]
-[[vehicle.composition.bogie_types]]
-name = "Y230A"
-mass = 3261
-pitch_inertia = 2870
-wheelset_mass = 2009
-wheelsets = [1.5, -1.5]
-primary = { k = 2.09e6, c = 40e3 }
-secondary = { k = 2.45e6, c = 40e3 }
-[[vehicle.composition.carbodies]]
-name = "car"
-mass = 26721
-pitch_inertia = 1.15e6
-x = 0.0
-[[vehicle.composition.bogies]]
-name = "front"
-type = "Y230A"
-x = 7.0
-carbodies = ["car"]
-[[vehicle.composition.bogies]]
-name = "rear"
-type = "Y230A"
-x = -7.0
-carbodies = ["car"]
-[simulation]
+         testing::power_car_toml("18") + R"([simulation]
 integrator = "newmark"
 dt = 1e-3
 output_dt = 1e-2

@@ -7,21 +7,12 @@
 #include <railvib/soil/footprint.hpp>
 #include <railvib/soil/soil_config.hpp>
 
+#include "support/input_errors.hpp"
+
 using namespace railvib;
 using railvib::soil::Layer;
 
 namespace {
-
-template <class F>
-std::string error_key(F&& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    CHECK(e.where().empty());
-    return e.key();
-  }
-  return "(no error)";
-}
 
 soil::SoilConfig two_layers() {
   soil::SoilConfig c;
@@ -35,7 +26,7 @@ soil::SoilConfig two_layers() {
 }  // namespace
 
 TEST_CASE("Every field of SoilConfig is checked and named", "[soil]") {
-  CHECK(error_key([] { two_layers().validate(); }) == "(no error)");
+  CHECK(testing::input_error_key([] { two_layers().validate(); }) == "(no error)");
   const std::vector<std::pair<std::string, std::function<void(soil::SoilConfig&)>>> cases = {
       {"SoilConfig.layers", [](auto& c) { c.layers.clear(); }},
       {"SoilConfig.layers[0].thickness_m", [](auto& c) { c.layers[0].thickness_m = 0; }},
@@ -51,15 +42,15 @@ TEST_CASE("Every field of SoilConfig is checked and named", "[soil]") {
     auto c = two_layers();
     spoil(c);
     INFO(field);
-    CHECK(error_key([&] { c.validate(); }) == field);
+    CHECK(testing::input_error_key([&] { c.validate(); }) == field);
   }
 }
 
 TEST_CASE("The soil model and its footprints refuse bad values given in code", "[soil]") {
   const std::vector<Layer> ok = two_layers().layers;
-  CHECK(error_key([&] { soil::LayeredSoil(ok, 0.0); }) == "LayeredSoil.omega");
-  CHECK(error_key([&] { soil::LayeredSoil({}, 10.0); }) == "LayeredSoil.layers");
-  CHECK(error_key([&] { soil::LayeredSoil({{0, 1e8, 0.6, 1800, 0}}, 10.0); }) == "LayeredSoil.layers[0].nu");
+  CHECK(testing::input_error_key([&] { soil::LayeredSoil(ok, 0.0); }) == "LayeredSoil.omega");
+  CHECK(testing::input_error_key([&] { soil::LayeredSoil({}, 10.0); }) == "LayeredSoil.layers");
+  CHECK(testing::input_error_key([&] { soil::LayeredSoil({{0, 1e8, 0.6, 1800, 0}}, 10.0); }) == "LayeredSoil.layers[0].nu");
   const soil::LayeredSoil s(ok, 2 * 3.14159 * 10);
   CHECK_THROWS_AS(soil::footprint_flexibility(s, {}, 0.6, 3), InputError);       // a point has no mean displacement
   CHECK_THROWS_AS(soil::footprint_flexibility(s, {2.6, 0.3}, 0.6, 0), InputError);

@@ -5,6 +5,7 @@
 #include <railvib/study/study.hpp>
 #include <railvib/vehicle/vehicle_model.hpp>
 
+#include "support/input_errors.hpp"
 #include "vehicle/fixtures.hpp"
 
 using railvib::InputError;
@@ -139,38 +140,26 @@ TEST_CASE("errors in a named composition file name that file") {
 
 // The same rules for a vehicle described in code: InputError naming the
 // struct and field, no location.
-namespace {
-
-template <class F>
-std::string code_error_key(F&& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.key();
-  }
-  return "(no error)";
-}
-
-}  // namespace
+using railvib::testing::input_error_key;
 
 TEST_CASE("a vehicle built in code with bad values names the field") {
   using namespace railvib::vehicle;
   const Composition thalys = thalys_composition();
-  CHECK(code_error_key([&] { (void)build_vehicle_model(thalys, ModelKind::C, {.speed_m_s = -1}); }) ==
+  CHECK(input_error_key([&] { (void)build_vehicle_model(thalys, ModelKind::C, {.speed_m_s = -1}); }) ==
         "VehicleModelOptions.speed_m_s");
-  CHECK(code_error_key([&] { (void)build_vehicle_model(thalys, ModelKind::C, {.rigid_rail_hertz_n_m1_5 = -1e11}); }) ==
+  CHECK(input_error_key([&] { (void)build_vehicle_model(thalys, ModelKind::C, {.rigid_rail_hertz_n_m1_5 = -1e11}); }) ==
         "VehicleModelOptions.rigid_rail_hertz_n_m1_5");
   Composition light = thalys;
   light.carbodies[2].mass_kg = 0;
-  CHECK(code_error_key([&] { (void)build_vehicle_model(light, ModelKind::A, {}); }) == "carbodies[2].mass");
+  CHECK(input_error_key([&] { (void)build_vehicle_model(light, ModelKind::A, {}); }) == "carbodies[2].mass");
   Composition orphan = thalys;
   orphan.bogies[0].type = 7;
-  CHECK(code_error_key([&] { (void)build_vehicle_model(orphan, ModelKind::C, {}); }) == "bogies[0].type");
+  CHECK(input_error_key([&] { (void)build_vehicle_model(orphan, ModelKind::C, {}); }) == "bogies[0].type");
 
   VehicleConfig c;
   c.composition = thalys;
   c.hertz_constant_n_m1_5 = 1e11;
-  CHECK(code_error_key([&] { c.validate(); }) == "(no error)");
+  CHECK(input_error_key([&] { c.validate(); }) == "(no error)");
   for (auto [field, spoil] : std::vector<std::pair<std::string, void (*)(VehicleConfig&)>>{
            {"VehicleConfig.speed_m_s", [](VehicleConfig& v) { v.speed_m_s = -83; }},
            {"VehicleConfig.wheel_radius_m", [](VehicleConfig& v) { v.wheel_radius_m = 0; }},
@@ -181,7 +170,7 @@ TEST_CASE("a vehicle built in code with bad values names the field") {
     VehicleConfig bad = c;
     spoil(bad);
     INFO(field);
-    CHECK(code_error_key([&] { bad.validate(); }) == field);
+    CHECK(input_error_key([&] { bad.validate(); }) == field);
   }
-  CHECK(code_error_key([] { (void)hertz_constant({.young_modulus_pa = 0}); }) == "HertzGeometry.young_modulus_pa");
+  CHECK(input_error_key([] { (void)hertz_constant({.young_modulus_pa = 0}); }) == "HertzGeometry.young_modulus_pa");
 }

@@ -1,0 +1,50 @@
+#pragma once
+// The vehicle of the coupled tests: the power car of the paper's Table 1
+// alone (one carbody on two Y230A bogies, four wheelsets), in code and as a
+// [vehicle] section of a study file with its composition inline.
+#include <string>
+
+#include <railvib/vehicle/composition.hpp>
+
+namespace railvib::testing {
+
+inline vehicle::Composition power_car() {
+  vehicle::Composition c;
+  c.name = "power car";
+  c.bogie_types.push_back({"Y230A", 3261, 2870, 2009, {1.5, -1.5}, {2.09e6, 40e3}, {2.45e6, 40e3}, {}});
+  c.carbodies.push_back({"car", 26721, 1.15e6, 0.0, {}});
+  c.bogies.push_back({"front", 0, 7.0, {0}, {}});
+  c.bogies.push_back({"rear", 0, -7.0, {0}, {}});
+  return c;
+}
+
+/// [vehicle] with power_car() inline, model C, K_Hz = 1e11 N/m^1.5.
+inline std::string power_car_toml(const std::string& speed_kmh) {
+  return "[vehicle]\nmodel = \"C\"\nspeed_kmh = " + speed_kmh + "\nhertz_constant = 1.0e11\n" + R"([vehicle.composition]
+[[vehicle.composition.bogie_types]]
+name = "Y230A"
+mass = 3261
+pitch_inertia = 2870
+wheelset_mass = 2009
+wheelsets = [1.5, -1.5]
+primary = { k = 2.09e6, c = 40e3 }
+secondary = { k = 2.45e6, c = 40e3 }
+[[vehicle.composition.carbodies]]
+name = "car"
+mass = 26721
+pitch_inertia = 1.15e6
+x = 0.0
+[[vehicle.composition.bogies]]
+name = "front"
+type = "Y230A"
+x = 7.0
+carbodies = ["car"]
+[[vehicle.composition.bogies]]
+name = "rear"
+type = "Y230A"
+x = -7.0
+carbodies = ["car"]
+)";
+}
+
+}  // namespace railvib::testing
