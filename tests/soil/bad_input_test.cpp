@@ -4,6 +4,7 @@
 
 #include <functional>
 
+#include <railvib/soil/clm_fit.hpp>
 #include <railvib/soil/footprint.hpp>
 #include <railvib/soil/soil_config.hpp>
 
@@ -55,4 +56,23 @@ TEST_CASE("The soil model and its footprints refuse bad values given in code", "
   CHECK_THROWS_AS(soil::footprint_flexibility(s, {}, 0.6, 3), InputError);       // a point has no mean displacement
   CHECK_THROWS_AS(soil::footprint_flexibility(s, {2.6, 0.3}, 0.6, 0), InputError);
   CHECK_THROWS_AS(soil::surface_response(s, {}, {0.0}), InputError);            // r = 0 under a point load
+}
+
+TEST_CASE("A CLM fit specified in code names its bad field", "[soil]") {
+  soil::ClmFitSpec spec;  // no soil and no target CSV: nothing to fit to
+  CHECK(testing::input_error_key([&] { (void)soil::fit_clm(spec); }) == "ClmFitSpec.layers");
+  spec.layers = two_layers().layers;
+  spec.footprint = {2.6, 0.3};
+  auto with = [&](auto spoil) {
+    soil::ClmFitSpec s = spec;
+    spoil(s);
+    return testing::input_error_key([&] { s.validate(); });
+  };
+  CHECK(with([](auto&) {}) == "(no error)");
+  CHECK(with([](auto& s) { s.f_lo_hz = 0; }) == "ClmFitSpec.f_lo_hz");
+  CHECK(with([](auto& s) { s.f_hi_hz = 0.5; }) == "ClmFitSpec.f_hi_hz");
+  CHECK(with([](auto& s) { s.frequencies = 2; }) == "ClmFitSpec.frequencies");
+  CHECK(with([](auto& s) { s.spacing_m = 0; }) == "ClmFitSpec.spacing_m");
+  CHECK(with([](auto& s) { s.layers[1].E_pa = 0; }) == "ClmFitSpec.layers[1].E_pa");
+  CHECK(with([](auto& s) { s.footprint.width_m = 0; }) == "ClmFitSpec.footprint.width_m");
 }
