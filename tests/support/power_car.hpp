@@ -1,0 +1,102 @@
+#pragma once
+// A short coupled case for tests: one Thalys power car (the paper's Table 1,
+// Y230A bogies) on a Mévergnies track (Table 3) on the CLM foundation, as
+// study text. Tests change it with parse_study overrides ("track.sleepers=40").
+#include <memory>
+#include <string>
+
+#include <railvib/coupled/coupled_system.hpp>
+#include <railvib/study/study.hpp>
+#include <railvib/vehicle/rigid_track.hpp>
+
+namespace railvib::testing {
+
+/// `bogie_x_m`: the bogie centres at ±bogie_x_m (the paper: 7 m); `extra`
+/// is appended (e.g. an [irregularity] section).
+inline std::string power_car_study(double bogie_x_m = 7.0, const std::string& extra = "") {
+  return R"(format = 1
+title = "one power car"
+[track]
+sleepers = 40
+spacing = 0.6
+elements_per_bay = 2
+transition_sleepers = 8
+[track.rail]
+E = 210e9
+I = 3055e-8
+rho = 7850
+A = 63.9e-4
+[track.railpad]
+k = 120e6
+c = 4e3
+[track.sleeper]
+mass = 150
+[track.ballast]
+k = 47e6
+c = 72e3
+[foundation]
+model = "clm"
+mass = 460
+k = 40e6
+c = 426e3
+k_coupling = 63e6
+c_coupling = -73e3
+[vehicle]
+model = "C"
+speed_kmh = 300
+hertz_constant = 1.0e11
+[vehicle.composition]
+[[vehicle.composition.bogie_types]]
+name = "Y230A"
+mass = 3261
+pitch_inertia = 2870
+wheelset_mass = 2009
+wheelsets = [1.5, -1.5]
+primary = { k = 2.09e6, c = 40e3 }
+secondary = { k = 2.45e6, c = 40e3 }
+[[vehicle.composition.carbodies]]
+name = "car"
+mass = 26721
+pitch_inertia = 1.15e6
+x = 0.0
+[[vehicle.composition.bogies]]
+name = "front"
+type = "Y230A"
+x = )" + std::to_string(bogie_x_m) + R"(
+carbodies = ["car"]
+[[vehicle.composition.bogies]]
+name = "rear"
+type = "Y230A"
+x = -)" + std::to_string(bogie_x_m) + R"(
+carbodies = ["car"]
+[simulation]
+integrator = "newmark"
+dt = 1e-4
+output_dt = 1e-3
+)" + extra;
+}
+
+/// The models of a study, built as coupled::simulate builds them, and the
+/// vehicle on a rigid rail (for its static wheel loads, vehicle/rigid_track.hpp).
+struct CoupledCase {
+  Study study;
+  std::shared_ptr<const vehicle::VehicleModel> vehicle;
+  std::shared_ptr<const track::TrackModel> track;
+  vehicle::VehicleModel on_rigid_rail;
+  [[nodiscard]] double hertz() const { return study.vehicle->hertz_constant_n_m1_5; }
+  [[nodiscard]] double speed() const { return study.vehicle->speed_m_s; }
+};
+
+inline CoupledCase build_case(const std::string& text, const std::vector<std::string>& overrides = {}) {
+  CoupledCase c{parse_study(text, "power-car.toml", overrides), nullptr, nullptr, {}};
+  const auto& vc = *c.study.vehicle;
+  vehicle::VehicleModelOptions o;
+  o.speed_m_s = vc.speed_m_s;
+  c.vehicle = std::make_shared<const vehicle::VehicleModel>(build_vehicle_model(vc.composition, vc.model, o));
+  o.rigid_rail_hertz_n_m1_5 = vc.hertz_constant_n_m1_5;
+  c.on_rigid_rail = build_vehicle_model(vc.composition, vc.model, o);
+  c.track = std::make_shared<const track::TrackModel>(*c.study.track, c.study.foundation_model);
+  return c;
+}
+
+}  // namespace railvib::testing
