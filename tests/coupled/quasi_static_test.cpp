@@ -1,8 +1,8 @@
 // A slow coupled passage against an influence line computed here from the
 // track alone: one static solve K y = c for the central sleeper's ground
 // force functional c (Maxwell–Betti: y_i is the ground force per unit force
-// on DOF i), loaded through Hermite shape functions written out below and
-// superposed over the static axle loads of the vehicle on a rigid rail.
+// on DOF i), loaded through Hermite shape functions written out in
+// tests/support/rail_load.hpp and superposed over the static axle loads of the vehicle on a rigid rail.
 // Nothing of the reference goes through CoupledSystem, TrackModel::locate or
 // TrackModel::ground_force, so placement, shape-function and sign errors
 // there do not cancel.
@@ -16,29 +16,9 @@
 #include <railvib/coupled/simulation.hpp>
 
 #include "support/power_car.hpp"
+#include "support/rail_load.hpp"
 
 using namespace railvib;
-
-namespace {
-
-// Consistent nodal loads of a unit downward point force on the rail at x:
-// −N_i(x) on the element's four DOFs (w, θ at both nodes; clamped ends
-// dropped), cubic Hermite functions in ξ ∈ [0, 1] over an element of length L.
-Eigen::VectorXd unit_downward_load(const track::TrackModel& m, double x) {
-  Eigen::VectorXd f = Eigen::VectorXd::Zero(m.dofs());
-  const double L = m.element_length();
-  const double u = (x - m.flexible_begin_x()) / L;
-  if (u <= 0 || u >= m.rail_nodes() - 1) return f;  // on the rigid track
-  const int e = static_cast<int>(u);
-  const double s = u - e;
-  const double N[4] = {1 - 3 * s * s + 2 * s * s * s, L * s * (1 - s) * (1 - s), s * s * (3 - 2 * s), L * s * s * (s - 1)};
-  const int dof[4] = {m.rail_w_dof(e), m.rail_theta_dof(e), m.rail_w_dof(e + 1), m.rail_theta_dof(e + 1)};
-  for (int i = 0; i < 4; ++i)
-    if (dof[i] >= 0) f[dof[i]] = -N[i];
-  return f;
-}
-
-}  // namespace
 
 TEST_CASE("A slow passage follows the track's influence line superposed over the static axle loads", "[coupled][quasi-static]") {
   // 96 sleepers (57.6 m): the car (17 m between its end wheelsets) starts
@@ -87,7 +67,7 @@ TEST_CASE("A slow passage follows the track's influence line superposed over the
     double g = own_weight;
     for (std::size_t w = 0; w < ws.size(); ++w) {
       const double x = lead0 + (ws[w].x_m - ws.front().x_m) + v * t;
-      g += loads[w] * y.dot(unit_downward_load(m, x));
+      g += loads[w] * y.dot(testing::unit_downward_load(m, x));
     }
     return g;
   };
