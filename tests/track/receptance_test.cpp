@@ -46,32 +46,51 @@ TEST_CASE("Densely supported track with rigid railpads is the infinite beam on a
   }
 }
 
+namespace {
+
+// Frequency of the largest midspan receptance near f_pp: a 0.5 Hz scan, then
+// 0.01 Hz around its maximum.
+double midspan_peak_hz(int sleepers, double f_pp) {
+  track::TrackConfig c = testing::mevergnies_track();
+  c.sleepers = sleepers;
+  c.elements_per_bay = 4;  // Hermite cubics, 4 per half wave: FE error < 1e-4
+  const track::TrackModel model(c, testing::make_foundation("clm", testing::mevergnies_clm()));
+  const int mid = model.rail_w_dof(model.rail_node_above(model.central_sleeper()) + c.elements_per_bay / 2);
+  auto argmax = [&](double lo, double hi, double step) {
+    std::vector<double> f;
+    for (double x = lo; x <= hi; x += step) f.push_back(x);
+    Eigen::Index k = 0;
+    track::receptance_matrix(model, f, mid, {mid}, 1).col(0).cwiseAbs().maxCoeff(&k);
+    return f[static_cast<std::size_t>(k)];
+  };
+  const double coarse = argmax(0.97 * f_pp, 1.01 * f_pp, 0.5);
+  return argmax(coarse - 0.6, coarse + 0.6, 0.01);
+}
+
+}  // namespace
+
 TEST_CASE("Midspan receptance peaks at the Euler-beam pinned-pinned frequency", "[track][receptance]") {
   // The pinned–pinned mode has its nodes on the supports, so it does not see
   // them: f_pp = (π/d)²·√(EI/ρA) / (2π), the same for one rail or the
-  // condensed pair. For d = 0.6 m: about 1.56 kHz.
-  // 320 sleepers: the railpad damping makes the near-cut-off waves decay
-  // before they come back from the ends; the peak then sits within 0.05 % of
-  // the infinite-track value (0.25 % off on 160 sleepers, 0.6 % on 40, where
-  // it lands on a finite-track mode).
-  track::TrackConfig c = testing::mevergnies_track();
-  c.sleepers = 320;
-  c.elements_per_bay = 4;  // Hermite cubics, 4 per half wave: FE error < 1e-4
-  const track::TrackModel model(c, testing::make_foundation("clm", testing::mevergnies_clm()));
-  const double EI = c.rail.E_pa * c.rail.I_m4, rhoA = c.rail.rho_kg_m3 * c.rail.A_m2;
-  const double f_pp = std::pow(pi / c.spacing_m, 2) * std::sqrt(EI / rhoA) / (2 * pi);
+  // condensed pair. For d = 0.6 m: about 1.56 kHz. It is the top of the
+  // first pass band of the periodic track, where the dispersion is
+  // quadratic, f ≈ f_pp − B (κd − π)²: a finite track of N sleepers has its
+  // highest mode below the band edge at κd − π ~ π/N, so its peak sits
+  // below f_pp by ∝ 1/N². Two lengths give the order (the shift ratio is 4)
+  // and, extrapolated, the infinite track's peak — whatever track length a
+  // model change favours.
+  const double EI = 3055e-8 * 210e9, rhoA = 7850 * 63.9e-4;
+  const double f_pp = std::pow(pi / 0.6, 2) * std::sqrt(EI / rhoA) / (2 * pi);
   REQUIRE(f_pp == Approx(1560).epsilon(0.005));
-
-  const int s = model.central_sleeper();
-  const int mid_node = model.rail_node_above(s) + c.elements_per_bay / 2;
-  const int mid = model.rail_w_dof(mid_node);
-  std::vector<double> f;
-  for (double x = 0.85 * f_pp; x <= 1.15 * f_pp; x += 0.5) f.push_back(x);
-  const auto h = track::receptance_matrix(model, f, mid, {mid}, 1);
-  Eigen::Index peak = 0;
-  h.col(0).cwiseAbs().maxCoeff(&peak);
-  // 0.2 %: the finite-track effect left is 0.05 %, the grid step 0.03 %.
-  CHECK(f[static_cast<std::size_t>(peak)] == Approx(f_pp).epsilon(0.002));
+  const double f80 = midspan_peak_hz(80, f_pp), f160 = midspan_peak_hz(160, f_pp);
+  INFO("peak on 80 sleepers " << f80 << " Hz, on 160 " << f160 << " Hz, f_pp " << f_pp << " Hz");
+  REQUIRE(f80 < f160);
+  REQUIRE(f160 < f_pp);
+  // 20 %: the higher terms in 1/N (measured: 4.2).
+  CHECK((f_pp - f80) / (f_pp - f160) == Approx(4).epsilon(0.2));
+  // 5e-4: the FE's own pinned–pinned error (< 1e-4), the next term of the
+  // extrapolation (~1e-4 of f_pp) and the 0.01 Hz grid.
+  CHECK((4 * f160 - f80) / 3 == Approx(f_pp).epsilon(5e-4));
 }
 
 TEST_CASE("Static deflection under a unit load equals the receptance at 0 Hz", "[track][receptance]") {
