@@ -4,7 +4,12 @@
 // installed program loads from RAILVIB_PLUGIN_PATH.
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <cstdlib>
+#include <sstream>
+
+#include <railvib/host/plugin_loader.hpp>
+#include <railvib/track/receptance.hpp>
 
 #include "support/cli_runner.hpp"
 
@@ -42,7 +47,29 @@ TEST_CASE("An installed railvib builds and runs an outside project and an out-of
   REQUIRE(link_rc == 0);
   const fs::path out = tmp.path / "link.csv";
   REQUIRE(sh(q(link_build / "track_receptance") + " >" + q(out), tmp.path / "run.txt") == 0);
-  CHECK_THAT(slurp(out), Contains("frequency_hz,direct_db_re_1m_per_n") && Contains("\n1,-158."));
+  {
+    // Second method: the same track (TrackConfig defaults, Table 3 CLM) in
+    // this process, on the build tree's library and plugins. The program
+    // prints dB with 3 decimals: 5e-4 dB of rounding.
+    std::istringstream lines(slurp(out));
+    std::string line;
+    REQUIRE(std::getline(lines, line));
+    CHECK(line == "frequency_hz,direct_db_re_1m_per_n");
+    railvib::Parameters clm("foundation", {"install_test", 0, 0});
+    for (auto [k, v] : {std::pair{"mass", 460.0}, {"k", 40e6}, {"c", 426e3}, {"k_coupling", 63e6}, {"c_coupling", -73e3}})
+      clm.set(k, v);
+    const railvib::track::TrackModel model(railvib::track::TrackConfig{}, railvib::PluginLoader().make_foundation("clm", clm));
+    const std::vector<double> f = {1.0, 10.0, 50.0, 100.0};
+    const auto r = railvib::track::track_receptance(model, f);
+    for (std::size_t i = 0; i < f.size(); ++i) {
+      REQUIRE(std::getline(lines, line));
+      const auto comma = line.find(',');
+      REQUIRE(comma != std::string::npos);
+      INFO(line);
+      CHECK(std::stod(line.substr(0, comma)) == f[i]);
+      CHECK(std::stod(line.substr(comma + 1)) == Approx(20 * std::log10(std::abs(r.direct_m_per_n[i]))).margin(6e-4));
+    }
+  }
 
   const fs::path plugin_build = tmp.path / "plugin";
   REQUIRE(sh(cmake + " -S " + q(fs::path(RAILVIB_SOURCE_DIR) / "plugins" / "template-foundation") + " -B " +

@@ -80,10 +80,10 @@ TEST_CASE("impedance-fitted CLM beats the rigid subgrade against the layered-soi
             << e_t3 << " dB, rigid subgrade " << e_rigid << " dB\n";
   CHECK(fit.parameters.passive());
   CHECK(2 * e_fit <= e_rigid);
-  // The paper quotes < 1 dB for its CLM against its FE reference; we reach
-  // 0.81 dB. 1.2 dB leaves margin for platform rounding in the fit while
-  // still failing a fit as poor as Table 3's values (1.6 dB here).
-  CHECK(e_fit < 1.2);
+  // The paper's own accuracy claim for the CLM against its FE soil (§4.3,
+  // Fig. 9): "the error remains below 1 dB" on the direct receptance over
+  // 0–100 Hz. A fit as poor as Table 3's values (1.6 dB here) fails it.
+  CHECK(e_fit < 1.0);
 }
 
 TEST_CASE("CLM chain flexibility: a finite chain's centre converges to the closed form") {
