@@ -6,12 +6,14 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <numbers>
 
 #include <Eigen/Dense>
 
-#include <railvib/coupled/simulation.hpp>
+#include <railvib/coupled/coupled_system.hpp>
 
 #include "support/power_car.hpp"
+#include "support/rail_load.hpp"
 
 using namespace railvib;
 
@@ -27,23 +29,41 @@ struct State {
 // 40 sleepers: flexible rail on x ∈ [−0.6, 24] m, 8-sleeper zones. At t the
 // wheelsets are at x = 25.5 + 0.01 v − {0, 3, 14, 17}: 26.33 (rigid part),
 // 23.33 (exit zone), 12.33 and 9.33 (mid-track), off element boundaries.
+// The state is built without the coupled code (whose static solver uses
+// the Jacobian under test): a smooth rail deflection of about 1 mm, the
+// vehicle's rigid-rail equilibrium with small motions, and each wheelset
+// placed against the rail height computed from the Hermite functions of
+// tests/support: 40–70 µm into it for wheelsets 0–2, 1 mm above it for 3.
 State make_state() {
   State s{testing::build_case(testing::power_car_study()), nullptr, 0.01, {}, {}, {}};
   s.sys = std::make_unique<coupled::CoupledSystem>(s.c.vehicle, s.c.track, irregularity::RailProfile{}, s.c.hertz(),
                                                     s.c.speed(), 25.5);
   auto& sys = *s.sys;
-  s.q = Eigen::VectorXd::Zero(sys.size());
-  s.q.head(sys.vehicle_dofs()) = vehicle::static_equilibrium(s.c.on_rigid_rail).q;
-  coupled::solve_static_equilibrium(sys, s.t, s.q);
-  // Away from equilibrium: a smooth track perturbation of 0.1 mm, small
-  // vehicle motions (pitch ≤ 1e-4 rad), and wheelset 3 lifted by 1 mm.
-  const int nv = sys.vehicle_dofs();
-  for (int i = 0; i < sys.track_dofs(); ++i) s.q[nv + i] += 1e-4 * std::sin(0.37 * i);
-  for (int i = 0; i < nv; ++i) s.q[i] += 1e-4 * std::cos(1.3 * i);
-  s.q[s.c.vehicle->wheelsets[3].dof] += 1e-3;
-  s.qd = Eigen::VectorXd::Zero(sys.size());
-  s.qdd = Eigen::VectorXd::Zero(sys.size());
-  for (int i = 0; i < sys.size(); ++i) {
+  const int nv = sys.vehicle_dofs(), n = sys.size();
+  s.q = Eigen::VectorXd::Zero(n);
+  s.q.head(nv) = vehicle::static_equilibrium(s.c.on_rigid_rail).q;
+  for (int i = 0; i < nv; ++i) s.q[i] += 1e-4 * std::cos(1.3 * i);  // pitch ≤ 1e-4 rad
+  const auto& m = *s.c.track;
+  for (int k = 0; k < m.rail_nodes(); ++k) {
+    if (m.rail_w_dof(k) < 0) continue;
+    const double x = m.rail_node_x(k), span = m.flexible_end_x() - m.flexible_begin_x();
+    const double shape = std::sin(std::numbers::pi * (x - m.flexible_begin_x()) / span);
+    s.q[nv + m.rail_w_dof(k)] = -1e-3 * shape * shape + 1e-5 * std::sin(7.1 * x);
+    s.q[nv + m.rail_theta_dof(k)] = 1e-5 * std::cos(5.3 * x);
+  }
+  for (int j = 0; j < m.sleepers(); ++j) {
+    s.q[nv + m.sleeper_dof(j)] = -8e-4 + 1e-5 * std::sin(0.7 * j);
+    s.q[nv + m.foundation_dof(j, 0)] = -5e-4 + 1e-5 * std::cos(0.9 * j);
+  }
+  const double into[4] = {4e-5, 7e-5, 5e-5, -1e-3};
+  for (int w = 0; w < 4; ++w) {
+    const double x = sys.wheel_x(w, s.t);
+    const double rail = -testing::unit_downward_load(m, x).dot(s.q.tail(sys.track_dofs()));
+    s.q[s.c.vehicle->wheelsets[static_cast<std::size_t>(w)].dof] = rail - into[w];
+  }
+  s.qd = Eigen::VectorXd::Zero(n);
+  s.qdd = Eigen::VectorXd::Zero(n);
+  for (int i = 0; i < n; ++i) {
     s.qd[i] = 1e-2 * std::sin(2.1 * i + 0.4);
     s.qdd[i] = 0.5 * std::cos(0.9 * i + 0.1);
   }
@@ -78,7 +98,7 @@ TEST_CASE("Coupled Jacobians equal central differences of the residual", "[coupl
   REQUIRE(s.c.track->locate(sys.wheel_x(0, s.t)).element == -1);
   for (int w : {0, 1, 2}) {
     INFO("wheelset " << w);
-    REQUIRE(sys.penetration(w, s.t, s.q) > 1e-5);  // in contact, far from δ = 0 at the FD scale
+    REQUIRE(sys.penetration(w, s.t, s.q) > 3e-5);  // in contact, far from δ = 0 at the FD scale
   }
   REQUIRE(sys.penetration(3, s.t, s.q) < -5e-4);  // lifted
   REQUIRE(s.c.track->support_scale(s.c.track->sleepers() - 3) > 1.0);  // wheelset 1 in the exit zone
