@@ -13,6 +13,7 @@
 #include <railvib/track/track_model.hpp>
 
 #include "support/track_fixtures.hpp"
+#include "support/track_toml.hpp"
 
 using namespace railvib;
 
@@ -108,26 +109,7 @@ TEST_CASE("CLM assembles the hand-built tridiagonal chain, with the sign of c_co
 TEST_CASE("impedance-fitted assembles the same chain from its fitted parameters", "[foundations][clm]") {
   // A homogeneous soil keeps the fit short; the footprint and the band are
   // those of docs/soil.md.
-  const Study st = parse_study(R"(format = 1
-[track]
-sleepers = 30
-spacing = 0.6
-[track.rail]
-E = 210e9
-I = 3055e-8
-rho = 7850
-A = 63.9e-4
-[track.railpad]
-k = 120e6
-c = 4e3
-[track.ballast]
-k = 47e6
-c = 72e3
-[track.sleeper]
-mass = 150
-length = 2.6
-width = 0.3
-[soil]
+  const Study st = parse_study("format = 1\n" + testing::table3_track_toml(30, "", true) + R"([soil]
 layers = [ { E = 129e6, nu = 0.3, rho = 1600, damping = 0.025 } ]
 [foundation]
 model = "impedance-fitted"

@@ -13,6 +13,7 @@
 #include <railvib/study/study.hpp>
 
 #include "support/cli_runner.hpp"
+#include "support/track_toml.hpp"
 
 using namespace railvib;
 using Catch::Matchers::Contains;
@@ -21,26 +22,7 @@ constexpr double kPi = std::numbers::pi;
 
 namespace {
 
-const std::string kTrack = R"(format = 1
-[track]
-sleepers = 30
-spacing = 0.6
-[track.rail]
-E = 210e9
-I = 3055e-8
-rho = 7850
-A = 63.9e-4
-[track.railpad]
-k = 120e6
-c = 4e3
-[track.sleeper]
-mass = 150
-length = 2.6
-width = 0.3
-[track.ballast]
-k = 47e6
-c = 72e3
-)";
+const std::string kTrack = "format = 1\n" + testing::table3_track_toml(30, "", true);
 
 const std::string kSoil = R"([soil]
 layers = [ { E = 100e6, nu = 0.3, rho = 1800, damping = 0.02 } ]

@@ -18,6 +18,7 @@
 #include <railvib/soil/greens.hpp>
 
 #include "support/cli_runner.hpp"
+#include "support/track_toml.hpp"
 
 using railvib::soil::Complex;
 constexpr double kPi = std::numbers::pi;
@@ -26,24 +27,7 @@ namespace {
 
 // Point loads (no footprint) on a damped homogeneous half-space; 21
 // sleepers, receivers abreast of the central one (10, at x = 6 m).
-const char* kStudy = R"(format = 1
-[track]
-sleepers = 21
-spacing = 0.6
-[track.rail]
-E = 210e9
-I = 3055e-8
-rho = 7850
-A = 63.9e-4
-[track.railpad]
-k = 120e6
-c = 4e3
-[track.sleeper]
-mass = 150
-[track.ballast]
-k = 47e6
-c = 72e3
-[soil]
+const std::string kStudy = "format = 1\n" + railvib::testing::table3_track_toml(21) + R"([soil]
 layers = [ { E = 100e6, nu = 0.3, rho = 1800, damping = 0.025 } ]
 receivers = [3.0, 10.0]
 )";

@@ -9,32 +9,15 @@
 #include <railvib/study/study.hpp>
 #include <railvib/vehicle/rigid_track.hpp>
 
+#include "support/track_toml.hpp"
+
 namespace railvib::testing {
 
 /// `bogie_x_m`: the bogie centres at ±bogie_x_m (the paper: 7 m); `extra`
 /// is appended (e.g. an [irregularity] section).
 inline std::string power_car_study(double bogie_x_m = 7.0, const std::string& extra = "") {
-  return R"(format = 1
-title = "one power car"
-[track]
-sleepers = 40
-spacing = 0.6
-elements_per_bay = 2
-transition_sleepers = 8
-[track.rail]
-E = 210e9
-I = 3055e-8
-rho = 7850
-A = 63.9e-4
-[track.railpad]
-k = 120e6
-c = 4e3
-[track.sleeper]
-mass = 150
-[track.ballast]
-k = 47e6
-c = 72e3
-[foundation]
+  return "format = 1\ntitle = \"one power car\"\n" +
+         table3_track_toml(40, "elements_per_bay = 2\ntransition_sleepers = 8\n") + R"([foundation]
 model = "clm"
 mass = 460
 k = 40e6
