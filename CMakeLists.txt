@@ -4,6 +4,7 @@ project(railvib VERSION 0.1.0 DESCRIPTION "Railway-induced ground vibration tool
 option(RAILVIB_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(RAILVIB_BUILD_BENCHMARKS "Build the benchmark programs" ON)
 option(RAILVIB_BUILD_EXAMPLES "Build the example programs" ON)
+option(RAILVIB_BUILD_PYTHON "Build the Python module when pybind11, Python 3 and numpy are found (docs/python.md)" ON)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -73,6 +74,9 @@ endif()
 if(RAILVIB_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(RAILVIB_BUILD_PYTHON)
+  add_subdirectory(python)  # after enable_testing(): it registers tests/python
 endif()
 
 # CMake package: find_package(railvib) gives railvib::railvib (everything) and

@@ -131,6 +131,12 @@ fs::path Document::resolve(const fs::path& p) const {
 
 Table Document::root() const { return Table(shared_from_this(), &impl_->root, ""); }
 
+std::string Document::to_toml() const {
+  std::ostringstream s;
+  s << toml::toml_formatter(impl_->root) << '\n';
+  return s.str();
+}
+
 // ---- Table ---------------------------------------------------------------
 
 bool Table::has(const std::string& key) const { return as_table(node_)->contains(key); }

@@ -24,9 +24,10 @@ const std::vector<study::detail::FieldKeys> kRunKeys = {
     {"simulate", {{"integrator", "simulation.integrator"}}},
 };
 
-}  // namespace
-
-SimulationResult simulate(const Study& study) {
+// The study's problem, integrator and options, and the run through `run`
+// (errors reported at the study's keys).
+template <class Run>
+auto run_study_simulation(const Study& study, Run&& run) {
   const auto& tc = study.require_track();
   const auto foundation = study.require_foundation();
   const auto& vc = study.require_vehicle();
@@ -48,9 +49,19 @@ SimulationResult simulate(const Study& study) {
     problem.profile = irregularity::make_rail_profile(*study.irregularity, p.x_begin_m - 1.0, p.x_end_m + 1.0);
   }
   const auto integrator = study.plugin_loader().make_integrator(sc.integrator, sc.integrator_parameters);
-  SimulationResult r;
-  study::detail::validated(root, kRunKeys, [&] { r = simulate(problem, *integrator, sc.options); });
+  decltype(run(problem, *integrator, sc.options)) r;
+  study::detail::validated(root, kRunKeys, [&] { r = run(problem, *integrator, sc.options); });
   return r;
+}
+
+}  // namespace
+
+SimulationResult simulate(const Study& study) {
+  return run_study_simulation(study, [](const Problem& p, Integrator& i, const Options& o) { return simulate(p, i, o); });
+}
+
+RunSummary simulate(const Study& study, Observer& observer) {
+  return run_study_simulation(study, [&](const Problem& p, Integrator& i, const Options& o) { return simulate(p, i, o, observer); });
 }
 
 }  // namespace railvib::coupled

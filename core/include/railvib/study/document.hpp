@@ -81,6 +81,9 @@ class Document : public std::enable_shared_from_this<Document> {
                                          const std::vector<std::string>& overrides = {});
 
   [[nodiscard]] Table root() const;
+  /// The document as TOML text, overrides applied: the same study when
+  /// parsed again (comments and the order of keys are not kept).
+  [[nodiscard]] std::string to_toml() const;
   [[nodiscard]] const std::filesystem::path& file() const noexcept { return file_; }
   /// Resolves a path written in the study relative to the study's folder.
   [[nodiscard]] std::filesystem::path resolve(const std::filesystem::path& p) const;

@@ -12,5 +12,7 @@ namespace railvib::coupled {
 
 /// Builds the coupled system of a study and runs it.
 [[nodiscard]] SimulationResult simulate(const Study& study);
+/// The same, handing every sample to `observer` (which may throw to stop the run).
+RunSummary simulate(const Study& study, Observer& observer);
 
 }  // namespace railvib::coupled

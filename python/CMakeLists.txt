@@ -1,0 +1,71 @@
+# The `railvib` Python package (docs/python.md): a pybind11 extension
+# (railvib._railvib) over the libraries, plus pure-Python files, typed stubs
+# and py.typed. The build tree holds an importable package in
+# ${CMAKE_BINARY_DIR}/python (PYTHONPATH=build/python); `cmake --install`
+# puts it in RAILVIB_PYTHON_INSTALL_DIR (relative to the prefix).
+#
+# The interpreter must have numpy (the tests also want pytest): when
+# Python3_EXECUTABLE is not given, the first of `python3` on PATH and
+# /usr/bin/python3 that imports numpy is used (a pyenv or virtualenv python3
+# without numpy would otherwise shadow Debian's python3-numpy).
+# Not in a sanitizer build: an instrumented extension loaded into an
+# uninstrumented python3 needs libasan preloaded into the interpreter, and
+# then reports the interpreter's own allocations as leaks. The C++ underneath
+# is covered by the Catch2 suite under ASan+UBSan.
+if(CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+  message(STATUS "railvib Python module: not built with sanitizers (CMAKE_CXX_FLAGS has -fsanitize; docs/python.md)")
+  return()
+endif()
+if(NOT Python3_EXECUTABLE)
+  find_program(_railvib_path_python3 python3)
+  foreach(candidate IN ITEMS ${_railvib_path_python3} /usr/bin/python3)
+    if(EXISTS "${candidate}")
+      execute_process(COMMAND "${candidate}" -c "import numpy" RESULT_VARIABLE _rc OUTPUT_QUIET ERROR_QUIET)
+      if(_rc EQUAL 0)
+        set(Python3_EXECUTABLE "${candidate}" CACHE FILEPATH "Python interpreter of the railvib module")
+        break()
+      endif()
+    endif()
+  endforeach()
+endif()
+find_package(Python3 COMPONENTS Interpreter Development.Module)
+if(NOT Python3_FOUND)
+  message(STATUS "railvib Python module: no Python 3 with development files: not built")
+  return()
+endif()
+find_package(pybind11 CONFIG)
+if(NOT pybind11_FOUND)
+  message(STATUS "railvib Python module: pybind11 not found (Debian: pybind11-dev): not built")
+  return()
+endif()
+execute_process(COMMAND "${Python3_EXECUTABLE}" -c "import numpy" RESULT_VARIABLE _numpy_rc OUTPUT_QUIET ERROR_QUIET)
+if(NOT _numpy_rc EQUAL 0)
+  message(STATUS "railvib Python module: ${Python3_EXECUTABLE} has no numpy (Debian: python3-numpy): not built")
+  return()
+endif()
+
+set(RAILVIB_PYTHON_INSTALL_DIR "${CMAKE_INSTALL_LIBDIR}/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages"
+    CACHE STRING "Where `cmake --install` puts the railvib Python package, relative to the prefix")
+set(RAILVIB_PYTHON_BUILD_DIR ${CMAKE_BINARY_DIR}/python CACHE INTERNAL "")
+set(RAILVIB_PYTHON_EXECUTABLE ${Python3_EXECUTABLE} CACHE INTERNAL "")
+
+file(GLOB RAILVIB_PYTHON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+pybind11_add_module(railvib_python MODULE ${RAILVIB_PYTHON_SOURCES})
+target_include_directories(railvib_python PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(railvib_python PRIVATE railvib_core railvib_analysis railvib_propagation railvib_warnings)
+# pybind11's own headers trip -Wshadow/-Wconversion: include them as system headers.
+target_compile_options(railvib_python PRIVATE -Wno-shadow -Wno-conversion)
+add_dependencies(railvib_python railvib_builtin_plugins)
+file(RELATIVE_PATH _rpath_to_lib "/${RAILVIB_PYTHON_INSTALL_DIR}/railvib" "/${CMAKE_INSTALL_LIBDIR}")
+set_target_properties(railvib_python PROPERTIES
+  OUTPUT_NAME _railvib
+  LIBRARY_OUTPUT_DIRECTORY ${RAILVIB_PYTHON_BUILD_DIR}/railvib
+  INSTALL_RPATH "$ORIGIN/${_rpath_to_lib}")
+
+set(RAILVIB_PYTHON_FILES __init__.py analysis.py __init__.pyi analysis.pyi _railvib.pyi py.typed)
+foreach(f IN LISTS RAILVIB_PYTHON_FILES)
+  configure_file(railvib/${f} ${RAILVIB_PYTHON_BUILD_DIR}/railvib/${f} COPYONLY)
+  install(FILES railvib/${f} DESTINATION ${RAILVIB_PYTHON_INSTALL_DIR}/railvib)
+endforeach()
+install(TARGETS railvib_python LIBRARY DESTINATION ${RAILVIB_PYTHON_INSTALL_DIR}/railvib)
+message(STATUS "railvib Python module: ${Python3_EXECUTABLE} (${Python3_VERSION}), installs to <prefix>/${RAILVIB_PYTHON_INSTALL_DIR}")

@@ -1,0 +1,1 @@
+# see __init__.pyi

@@ -1,0 +1,11 @@
+// PYBIND11_MODULE(_railvib): the compiled part of the `railvib` package
+// (python/railvib/__init__.py re-exports it; docs/python.md).
+#include "bindings.hpp"
+
+PYBIND11_MODULE(_railvib, m) {
+  m.doc() = "railvib: railway-induced ground vibration (compiled core; import railvib).";
+  railvib::python::bind_errors(m);
+  railvib::python::bind_study(m);
+  railvib::python::bind_simulation(m);
+  railvib::python::bind_analysis(m);
+}
