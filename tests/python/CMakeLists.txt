@@ -1,0 +1,17 @@
+# pytest suite of the Python module (docs/python.md), one CTest test per file
+# so that ctest -j runs them side by side. Registered only when the module is
+# built and the interpreter has pytest.
+execute_process(COMMAND "${RAILVIB_PYTHON_EXECUTABLE}" -c "import pytest" RESULT_VARIABLE _pytest_rc OUTPUT_QUIET ERROR_QUIET)
+if(NOT _pytest_rc EQUAL 0)
+  message(STATUS "railvib Python tests: ${RAILVIB_PYTHON_EXECUTABLE} has no pytest (Debian: python3-pytest): not registered")
+  return()
+endif()
+file(GLOB RAILVIB_PYTHON_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.py)
+foreach(test_file IN LISTS RAILVIB_PYTHON_TESTS)
+  get_filename_component(name ${test_file} NAME_WE)
+  add_test(NAME python.${name}
+           COMMAND "${RAILVIB_PYTHON_EXECUTABLE}" -m pytest -q -p no:cacheprovider ${test_file})
+  set_tests_properties(python.${name} PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${RAILVIB_PYTHON_BUILD_DIR};RAILVIB_CLI=$<TARGET_FILE:railvib>;RAILVIB_SOURCE_DIR=${PROJECT_SOURCE_DIR};RAILVIB_BINARY_DIR=${PROJECT_BINARY_DIR};RAILVIB_CMAKE_COMMAND=${CMAKE_COMMAND};RAILVIB_BUILD_TYPE=${CMAKE_BUILD_TYPE};RAILVIB_CXX_COMPILER=${CMAKE_CXX_COMPILER};MPLBACKEND=Agg"
+    LABELS python)
+endforeach()

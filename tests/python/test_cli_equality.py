@@ -1,0 +1,42 @@
+"""The binding runs the library, not the CLI, yet gives the CLI's numbers to
+the last bit: receptance.csv and a short run's ground_forces.csv and
+contact_forces.csv, parsed back with float() (exact round-trip)."""
+import numpy as np
+
+import railvib
+from conftest import EXAMPLES, read_csv, same_bits
+
+
+def test_receptance_equals_cli_csv(cli, tmp_path):
+    study_file = EXAMPLES / "mevergnies-receptance" / "clm.toml"
+    overrides = ["receptance.f_max=60.0"]  # 120 frequencies: enough to cover the resonances, fast
+    cli("receptance", study_file, "-o", tmp_path / "out", "--no-plot", "--threads", 2, *sum((["--set", o] for o in overrides), []))
+    header, table = read_csv(tmp_path / "out" / "receptance.csv")
+    assert header == ["frequency_hz", "direct_re", "direct_im", "cross_re", "cross_im"]
+
+    r = railvib.receptance(railvib.Study.load(study_file, overrides), threads=2)  # same worker count: same bits
+    assert same_bits(r.frequency_hz, table[:, 0])
+    assert same_bits(r.direct.real, table[:, 1]) and same_bits(r.direct.imag, table[:, 2])
+    assert same_bits(r.cross.real, table[:, 3]) and same_bits(r.cross.imag, table[:, 4])
+
+
+def test_simulation_equals_cli_csv(cli, tmp_path):
+    study_file = EXAMPLES / "thalys-mevergnies" / "C.toml"
+    # 0.2 s from the default start: the leading wheelsets roll onto the
+    # flexible track (10 m ahead at 83 m/s), so contact and ground forces vary.
+    overrides = ["simulation.duration=0.2", "simulation.dt=2e-4"]
+    cli("simulate", study_file, "-o", tmp_path / "out", "--no-plot", *sum((["--set", o] for o in overrides), []))
+    g_header, ground = read_csv(tmp_path / "out" / "ground_forces.csv")
+    c_header, contact = read_csv(tmp_path / "out" / "contact_forces.csv")
+
+    study = railvib.Study.load(study_file)
+    for o in overrides:  # the same overrides through Study.set
+        key, value = o.split("=")
+        study.set(key, float(value))
+    run = railvib.simulate(study)
+    assert g_header[1:] == [f"sleeper_{i}" for i in range(run.ground_forces.shape[1])]
+    assert c_header[1:] == [f"wheelset_{i}" for i in range(run.contact_forces.shape[1])]
+    assert same_bits(run.time_s, ground[:, 0]) and same_bits(run.time_s, contact[:, 0])
+    assert same_bits(run.ground_forces, ground[:, 1:])
+    assert same_bits(run.contact_forces, contact[:, 1:])
+    assert np.ptp(run.contact_forces[:, 0]) > 0  # the run did reach the flexible track

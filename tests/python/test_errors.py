@@ -1,0 +1,65 @@
+"""Errors come back as the railvib exception hierarchy with file, line,
+column and key (docs/python.md)."""
+import pytest
+
+import railvib
+from conftest import EXAMPLES
+
+CLM = (EXAMPLES / "mevergnies-receptance" / "clm.toml").read_text()
+
+
+def line_of(text, start):
+    return next(i + 1 for i, line in enumerate(text.splitlines()) if line.startswith(start))
+
+
+def test_bad_study_file_names_file_line_and_key(tmp_path):
+    path = tmp_path / "bad.toml"
+    text = CLM.replace("spacing = 0.6", "spacing = -0.6", 1)
+    path.write_text(text)
+    with pytest.raises(railvib.InputError) as info:
+        railvib.Study.load(path)
+    e = info.value
+    line = line_of(text, "spacing = -0.6")
+    assert e.file == str(path) and e.line == line and e.column == 1 and e.key == "track.spacing"
+    assert "must be > 0" in e.reason and str(e).startswith(f"{path}:{line}:1: track.spacing: ")
+    assert isinstance(e, railvib.Error) and isinstance(e, ValueError)
+
+
+def test_unknown_key_is_an_input_error(tmp_path):
+    path = tmp_path / "typo.toml"
+    text = CLM.replace("spacing = 0.6", "spacing = 0.6\nsleeeper = 1", 1)
+    path.write_text(text)
+    with pytest.raises(railvib.InputError) as info:
+        railvib.Study.load(path)
+    assert info.value.line == line_of(text, "sleeeper") and info.value.key == "track.sleeeper"
+
+
+def test_a_refused_set_leaves_the_study_unchanged():
+    study = railvib.Study.load(EXAMPLES / "thalys-mevergnies" / "C.toml")
+    with pytest.raises(railvib.InputError) as info:
+        study.set("vehicle.speed_kmh", -250)
+    assert info.value.key == "vehicle.speed_kmh" and info.value.line is None  # from code: no line
+    assert study.overrides == []
+    study.set("vehicle.speed_kmh", 250)
+    assert study.overrides == ["vehicle.speed_kmh=250"]
+    assert "speed_kmh = 250" in study.to_toml()
+
+
+def test_to_toml_parses_back_to_the_same_study():
+    study = railvib.Study.load(EXAMPLES / "mevergnies-receptance" / "clm.toml", ["receptance.f_max=10.0"])
+    again = railvib.Study.parse(study.to_toml(), name="again.toml")
+    assert again.to_toml() == study.to_toml()
+    assert (railvib.receptance(again).direct == railvib.receptance(study).direct).all()
+
+
+def test_missing_plugin_is_a_plugin_error():
+    study = railvib.Study.load(EXAMPLES / "mevergnies-receptance" / "clm.toml", ['foundation.model="no-such-foundation"'])
+    with pytest.raises(railvib.PluginError) as info:
+        railvib.receptance(study)
+    assert "no-such-foundation" in str(info.value) and isinstance(info.value, railvib.Error)
+
+
+def test_bad_array_argument_is_an_input_error():
+    with pytest.raises(railvib.InputError) as info:
+        railvib.analysis.ppv([[1.0, 2.0]])
+    assert info.value.key == "v"
