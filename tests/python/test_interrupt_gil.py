@@ -1,0 +1,51 @@
+"""Long computations release the GIL, and Ctrl-C (SIGINT) stops a run
+cleanly with KeyboardInterrupt (docs/python.md)."""
+import os
+import signal
+import subprocess
+import sys
+import threading
+import time
+
+import railvib
+from conftest import EXAMPLES
+
+CHILD = r"""
+import sys, time, railvib
+study = railvib.Study.load(sys.argv[1])   # the whole Thalys passage: many seconds
+print("running", flush=True)
+try:
+    railvib.simulate(study)
+except KeyboardInterrupt:
+    print("interrupted", flush=True)
+    sys.exit(3)
+print("finished", flush=True)
+"""
+
+
+def test_ctrl_c_stops_a_long_simulation():
+    child = subprocess.Popen([sys.executable, "-c", CHILD, str(EXAMPLES / "thalys-mevergnies" / "C.toml")],
+                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=os.environ.copy())
+    assert child.stdout.readline().strip() == "running"
+    time.sleep(0.5)  # inside simulate() by now (the study is loaded; the run takes seconds)
+    sent = time.monotonic()
+    child.send_signal(signal.SIGINT)
+    out, err = child.communicate(timeout=30)
+    stopped_after = time.monotonic() - sent
+    assert child.returncode == 3, err
+    assert out.strip() == "interrupted"
+    # checked every 16 output samples (16 ms of train time, ~0.1 s of computing)
+    assert stopped_after < 2.0
+
+
+def test_simulate_releases_the_gil():
+    study = railvib.Study.load(EXAMPLES / "thalys-mevergnies" / "C.toml", ["simulation.duration=0.1"])
+    done = threading.Event()
+    worker = threading.Thread(target=lambda: (railvib.simulate(study), done.set()))
+    ticks = 0
+    worker.start()
+    while not done.is_set():  # Python code runs while the other thread simulates
+        ticks += 1
+        time.sleep(0.001)
+    worker.join()
+    assert ticks > 10  # a run of 0.1 s takes far more than 10 ms; with the GIL held this stays ~0
