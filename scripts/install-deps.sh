@@ -6,6 +6,7 @@ packages=(
   libeigen3-dev libfftw3-dev libsuitesparse-dev
   libboost-dev libboost-program-options-dev
   libtomlplusplus-dev catch2 gnuplot-nox
+  pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -1,1 +1,21 @@
+# Typed stubs of the railvib package (the compiled part is railvib._railvib).
+from ._railvib import (
+    Error as Error,
+    FreeFieldResult as FreeFieldResult,
+    InputError as InputError,
+    NumericalError as NumericalError,
+    Plugin as Plugin,
+    PluginError as PluginError,
+    Receptance as Receptance,
+    SimulationResult as SimulationResult,
+    Study as Study,
+    Vehicle as Vehicle,
+    free_field as free_field,
+    plugins as plugins,
+    receptance as receptance,
+    simulate as simulate,
+    vehicle as vehicle,
+)
+from . import analysis as analysis
 
+__all__: list[str]
