@@ -79,7 +79,7 @@ std::shared_ptr<const Study> PyStudy::reload(const std::vector<std::string>& ove
   });
 }
 
-void PyStudy::set(const std::string& key, const py::handle& value) {
+void PyStudy::set(const std::string& key, const py::object& value) {
   auto overrides = overrides_;
   overrides.push_back(key + "=" + toml_value(value));
   study_ = reload(overrides);  // throws, leaving this study as it was, when the new value is refused

@@ -23,7 +23,7 @@ std::string toml_value(const py::handle& value);
 class PyStudy {
  public:
   PyStudy(std::optional<std::filesystem::path> file, std::string text, std::string name, std::vector<std::string> overrides);
-  void set(const std::string& key, const py::handle& value);
+  void set(const std::string& key, const py::object& value);
   [[nodiscard]] std::shared_ptr<const Study> get() const { return study_; }
   [[nodiscard]] const std::vector<std::string>& overrides() const { return overrides_; }
   [[nodiscard]] std::string repr() const;

@@ -8,30 +8,28 @@ from conftest import EXAMPLES
 CLM = (EXAMPLES / "mevergnies-receptance" / "clm.toml").read_text()
 
 
-def line_of(text, start):
-    return next(i + 1 for i, line in enumerate(text.splitlines()) if line.startswith(start))
-
-
-def test_bad_study_file_names_file_line_and_key(tmp_path):
-    path = tmp_path / "bad.toml"
-    text = CLM.replace("spacing = 0.6", "spacing = -0.6", 1)
+def load_edited(tmp_path, old, new):
+    """Loads the CLM study with `old` replaced by `new`; returns the
+    InputError, the file and the line where `new` starts."""
+    path = tmp_path / "edited.toml"
+    text = CLM.replace(old, new, 1)
     path.write_text(text)
     with pytest.raises(railvib.InputError) as info:
         railvib.Study.load(path)
-    e = info.value
-    line = line_of(text, "spacing = -0.6")
+    line = next(i + 1 for i, s in enumerate(text.splitlines()) if s.startswith(new.splitlines()[-1]))
+    return info.value, path, line
+
+
+def test_bad_study_file_names_file_line_and_key(tmp_path):
+    e, path, line = load_edited(tmp_path, "spacing = 0.6", "spacing = -0.6")
     assert e.file == str(path) and e.line == line and e.column == 1 and e.key == "track.spacing"
     assert "must be > 0" in e.reason and str(e).startswith(f"{path}:{line}:1: track.spacing: ")
     assert isinstance(e, railvib.Error) and isinstance(e, ValueError)
 
 
 def test_unknown_key_is_an_input_error(tmp_path):
-    path = tmp_path / "typo.toml"
-    text = CLM.replace("spacing = 0.6", "spacing = 0.6\nsleeeper = 1", 1)
-    path.write_text(text)
-    with pytest.raises(railvib.InputError) as info:
-        railvib.Study.load(path)
-    assert info.value.line == line_of(text, "sleeeper") and info.value.key == "track.sleeeper"
+    e, path, line = load_edited(tmp_path, "spacing = 0.6", "spacing = 0.6\nsleeeper = 1")
+    assert e.file == str(path) and e.line == line and e.key == "track.sleeeper"
 
 
 def test_a_refused_set_leaves_the_study_unchanged():
