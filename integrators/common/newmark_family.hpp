@@ -1,32 +1,31 @@
 #pragma once
-// The Newmark family on the residual form r(q, q̇, q̈, t) = 0 (paper eq. 17):
+// The Newmark family on the residual form r(q, q̇, q̈, t) = 0 (paper eq. 17),
+// as the generalized-α method of Chung & Hulbert (1993):
 //
 //   q_{n+1} = q_n + h q̇_n + h²(½ − β) q̈_n + h² β q̈_{n+1}
 //   q̇_{n+1} = q̇_n + h(1 − γ) q̈_n + h γ q̈_{n+1}
+//   r(q_{n+1−α_f}, q̇_{n+1−α_f}, q̈_{n+1−α_m}, t_{n+1−α_f}) = 0,
 //
-// solved for q̈_{n+1} by Newton iterations. With HHT-α (Hilber, Hughes &
-// Taylor 1977; α ∈ [−⅓, 0], β = (1 − α)²/4, γ = ½ − α) the equation is
+// with x_{n+1−α} = (1 − α) x_{n+1} + α x_n. Each step is one implicit stage
+// (plugin SDK, implicit_stage.hpp) in the unknown x = q̈_{n+1}:
+//   q̂ = (1 − α_f) q̃ + α_f q_n,  v̂ = (1 − α_f) ṽ + α_f q̇_n,  â = α_m q̈_n,
+//   c_q = (1 − α_f) β h²,  c_v = (1 − α_f) γ h,  c_a = 1 − α_m,
+// q̃, ṽ the Newmark predictors. α_m = α_f = 0 is Newmark (β = ¼, γ = ½: the
+// average-acceleration rule, "Newmark-¼", energy-conserving on linear
+// undamped systems); α_m = 0, α_f = −α is HHT-α (Hilber, Hughes & Taylor
+// 1977). For linear systems the equation is Chung & Hulbert's
+// M a_{n+1−α_m} + C v_{n+1−α_f} + K q_{n+1−α_f} = f(t_{n+1−α_f}); for
+// nonlinear forces (the Hertz contacts) they are evaluated at the
+// generalized midpoint, a second-order choice (Erlicher, Bonaventura &
+// Bursi 2002) that needs no force from the previous step.
 //
-//   (1 + α) r(q_{n+1}, q̇_{n+1}, q̈_{n+1}, t_{n+1}) − α M(q_n)(q̈_{n+1} − q̈_n) = 0,
-//
-// with r_n(q̈) = r(q_n, q̇_n, q̈_n, t_n) + M(q_n)(q̈ − q̈_n), which for constant
-// M is the classical M a_{n+1} + (1+α) g_{n+1} − α g_n = 0. α = 0 gives Newmark; β = ¼, γ = ½ is the average-
-// acceleration rule (Newmark-¼: unconditionally stable, second order, no
-// numerical damping: exact energy conservation on linear undamped systems).
-//
-// Modified Newton: the iteration matrix S = (1+α)(M_t + γh C_t + βh² K_t) − α M_t
-// is factorised once and kept while the iterations converge fast; it is
-// rebuilt only when they slow down (more than `refresh_after` iterations) or
-// when the step size changes. For the linear track with a few Hertz
-// contacts this means one factorisation for the whole run.
+// The stage solver comes from the system (DynamicSystem::make_stage_solver):
+// the coupled vehicle/track system's structured solver, or the SDK's
+// assembled modified Newton; it is made once per step size.
 #include <algorithm>
 #include <cmath>
-#include <vector>
-#include <sstream>
+#include <memory>
 #include <string>
-
-#include <Eigen/KLUSupport>
-#include <Eigen/SparseCore>
 
 #include <railvib/plugin/integrator.hpp>
 
@@ -35,11 +34,9 @@ namespace railvib::integrators {
 struct NewmarkParameters {
   double beta = 0.25;
   double gamma = 0.5;
-  double alpha = 0.0;               ///< HHT-α (≤ 0); 0: plain Newmark
-  double tolerance = 1e-10;         ///< on ‖Δq̈‖ relative to ‖q̈‖
-  double abs_tolerance = 1e-8;      ///< on ‖Δq̈‖ [units of q̈, m/s²]: 1 nano-g
-  int max_iterations = 25;
-  int refresh_after = 4;            ///< rebuild S when a step needs more iterations
+  double alpha_m = 0.0;
+  double alpha_f = 0.0;
+  NewtonOptions newton;
 };
 
 class NewmarkFamily : public Integrator {
@@ -49,141 +46,78 @@ class NewmarkFamily : public Integrator {
   void initialize(DynamicSystem& system, IntegratorState& state, double dt) override {
     const int n = system.size();
     dt_ = dt;
-    r_.resize(n);
-    r_old_.resize(n);
-    delta_.resize(n);
-    a_old_.resize(n);
-    q_pred_.resize(n);
-    v_pred_.resize(n);
-    scratch_.resize(n);
+    for (Eigen::VectorXd* v : {&q_pred_, &v_pred_, &q_hat_, &v_hat_, &a_hat_, &x_, &q_stage_, &v_stage_, &a_stage_})
+      v->setZero(n);
+    solver_.reset();
+    odd_.reset();
     if (state.qdd.size() != n) state.qdd = Eigen::VectorXd::Zero(n);
-    // Consistent initial acceleration: r is linear in q̈, so one Newton step
-    // from q̈ = 0 solves r(q0, q̇0, q̈0, t0) = 0 exactly.
-    state.qdd.setZero();
-    system.jacobians(state.t, state.q, state.qd, state.qdd, dq_, dqd_, dqdd_);
-    system.residual(state.t, state.q, state.qd, state.qdd, r_);
-    Eigen::KLU<SparseMatrix> mass(dqdd_);
-    if (mass.info() != Eigen::Success) {
-      // A singular mass matrix (massless DOFs): start from rest instead, the
-      // first implicit step absorbs the inconsistency.
+    // Consistent initial acceleration: r(q0, q̇0, q̈0, t0) = 0 is a stage with
+    // c_q = c_v = 0, c_a = 1 (r is linear in q̈: one Newton step).
+    try {
+      auto start = system.make_stage_solver({0.0, 0.0, 1.0}, p_.newton);
+      const ImplicitStage s{state.t, &state.q, &state.qd, nullptr};
+      x_.setZero();
+      std::string why;
+      if (start->solve(s, x_, q_stage_, v_stage_, a_stage_, why)) state.qdd = x_;
+      else state.qdd.setZero();
+    } catch (const NumericalError&) {
+      // A singular mass matrix (massless DOFs): start from q̈ = 0, the first
+      // implicit step absorbs the inconsistency.
       state.qdd.setZero();
-    } else {
-      state.qdd = mass.solve(-r_);
     }
-    factorized_h_ = -1;
   }
 
   bool step(DynamicSystem& system, IntegratorState& s, double t_end, std::string& why) override {
-    // A last step within round-off of dt is taken as dt: the iteration matrix
-    // then stays valid (sums of steps drift by ulps from the output times).
+    // A last step within round-off of dt is taken as dt: the factorised
+    // iteration matrix then stays valid (sums of steps drift by ulps).
     double h = std::min(dt_, t_end - s.t);
     if (std::abs(h - dt_) <= 1e-9 * dt_) h = dt_;
     if (!(h > 0)) {
       why = "no time left to step (t_end <= t)";
       return false;
     }
-    const double beta = p_.beta, gamma = p_.gamma, alpha = p_.alpha;
-    a_old_ = s.qdd;
-    q_pred_ = s.q + h * s.qd + h * h * (0.5 - beta) * a_old_;
-    v_pred_ = s.qd + h * (1.0 - gamma) * a_old_;
-    if (alpha != 0.0) {
-      // r_n(q̈) = r(q_n, q̇_n, q̈_n, t_n) + M(q_n)(q̈ − q̈_n): r is linear in q̈.
-      if (m_old_.size() == 0) m_old_ = dqdd_;
-      system.residual(s.t, s.q, s.qd, a_old_, r_old_);
+    StageSolver& solver = solver_for(system, h);
+    const double beta = p_.beta, gamma = p_.gamma, am = p_.alpha_m, af = p_.alpha_f;
+    q_pred_ = s.q + h * s.qd + (h * h * (0.5 - beta)) * s.qdd;
+    v_pred_ = s.qd + (h * (1.0 - gamma)) * s.qdd;
+    ImplicitStage stage{s.t + (1.0 - af) * h, &q_pred_, &v_pred_, nullptr};
+    if (af != 0.0) {
+      q_hat_ = (1.0 - af) * q_pred_ + af * s.q;
+      v_hat_ = (1.0 - af) * v_pred_ + af * s.qd;
+      stage.q_hat = &q_hat_;
+      stage.v_hat = &v_hat_;
     }
-    const double t1 = s.t + h;
-    Eigen::VectorXd& a = s.qdd;  // predictor: q̈_{n+1} = q̈_n
-    for (int attempt = 0; attempt < 2; ++attempt) {
-      if (factorized_h_ != h) refresh(system, t1, q_pred_ + h * h * beta * a, v_pred_ + h * gamma * a, a, h);
-      int it = 0;
-      double first_step = 0, previous_step = 0;
-      for (; it < p_.max_iterations; ++it) {
-        s.q = q_pred_ + h * h * beta * a;
-        s.qd = v_pred_ + h * gamma * a;
-        system.residual(t1, s.q, s.qd, a, r_);
-        if (alpha != 0.0) {
-          scratch_ = a - a_old_;
-          r_ = (1.0 + alpha) * r_ - alpha * (r_old_ + m_old_ * scratch_);
-        }
-        if (!r_.allFinite()) {
-          std::ostringstream m;
-          m << "non-finite residual at t = " << t1 << " s (the model produced NaN or Inf)";
-          why = m.str();
-          return false;
-        }
-        delta_ = lu_.solve(r_);
-        a -= delta_;
-
-        const double step_norm = delta_.norm();
-        if (step_norm <= p_.tolerance * a.norm() + p_.abs_tolerance) break;
-        // Round-off floor: the increments stopped shrinking far below the
-        // first one (the residual is as exact as double precision allows).
-        if (it == 0) first_step = step_norm;
-        else if (step_norm > 0.5 * previous_step && step_norm <= 1e-6 * first_step) break;
-        previous_step = step_norm;
-      }
-      if (it < p_.max_iterations) {
-        if (it > p_.refresh_after) factorized_h_ = -1;  // converge faster next step
-        s.q = q_pred_ + h * h * beta * a;
-        s.qd = v_pred_ + h * gamma * a;
-        s.t = t1;
-        if (alpha != 0.0) m_old_ = dqdd_;
-        return true;
-      }
-      // Slow or no convergence with the old matrix: rebuild it once and retry.
-      a = a_old_;
-      factorized_h_ = -1;
+    if (am != 0.0) {
+      a_hat_ = am * s.qdd;
+      stage.a_hat = &a_hat_;
     }
-    std::ostringstream m;
-    m << "Newton iterations did not converge in " << p_.max_iterations << " iterations at t = " << t1
-      << " s (try a smaller dt)";
-    why = m.str();
-    return false;
+    x_ = s.qdd;  // predictor q̈_{n+1} = q̈_n
+    if (!solver.solve(stage, x_, q_stage_, v_stage_, a_stage_, why)) return false;
+    if (af == 0.0 && am == 0.0) {
+      s.q.swap(q_stage_);  // the stage is the new state
+      s.qd.swap(v_stage_);
+    } else {
+      s.q = q_pred_ + (h * h * beta) * x_;
+      s.qd = v_pred_ + (h * gamma) * x_;
+    }
+    s.qdd.swap(x_);
+    s.t += h;
+    return true;
   }
 
  protected:
-  void refresh(DynamicSystem& system, double t, const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
-               const Eigen::VectorXd& qdd, double h) {
-    system.jacobians(t, q, qd, qdd, dq_, dqd_, dqdd_);
-    const double alpha = p_.alpha;
-    iteration_ = (1.0 + alpha) * (dqdd_ + (p_.gamma * h) * dqd_ + (p_.beta * h * h) * dq_);
-    if (alpha != 0.0) iteration_ -= alpha * (m_old_.size() ? m_old_ : dqdd_);
-    iteration_.makeCompressed();
-    if (!analysed_ || !same_pattern(iteration_, pattern_outer_, pattern_inner_)) {
-      lu_.analyzePattern(iteration_);
-      pattern_outer_.assign(iteration_.outerIndexPtr(), iteration_.outerIndexPtr() + iteration_.outerSize() + 1);
-      pattern_inner_.assign(iteration_.innerIndexPtr(), iteration_.innerIndexPtr() + iteration_.nonZeros());
-      analysed_ = true;
-    }
-    lu_.factorize(iteration_);
-    if (lu_.info() != Eigen::Success) throw NumericalError("Newmark: the iteration matrix is singular");
-    factorized_h_ = h;
-  }
-
-  static bool same_pattern(const SparseMatrix& m, const std::vector<int>& outer, const std::vector<int>& inner) {
-    return outer.size() == static_cast<std::size_t>(m.outerSize() + 1) &&
-           inner.size() == static_cast<std::size_t>(m.nonZeros()) &&
-           std::equal(outer.begin(), outer.end(), m.outerIndexPtr()) &&
-           std::equal(inner.begin(), inner.end(), m.innerIndexPtr());
+  StageSolver& solver_for(DynamicSystem& system, double h) {
+    const double af = p_.alpha_f;
+    const StageCoefficients c{(1.0 - af) * p_.beta * h * h, (1.0 - af) * p_.gamma * h, 1.0 - p_.alpha_m};
+    std::unique_ptr<StageSolver>& slot = h == dt_ ? solver_ : odd_;
+    if (!slot || !(slot->coefficients() == c)) slot = system.make_stage_solver(c, p_.newton);
+    return *slot;
   }
 
   NewmarkParameters p_;
-  std::vector<int> pattern_outer_, pattern_inner_;
   double dt_ = 0;
-  double factorized_h_ = -1;
-  bool analysed_ = false;
-  SparseMatrix dq_, dqd_, dqdd_, m_old_, iteration_;
-  Eigen::KLU<SparseMatrix> lu_;
-  Eigen::VectorXd r_, r_old_, delta_, a_old_, q_pred_, v_pred_, scratch_;
+  std::unique_ptr<StageSolver> solver_, odd_;  ///< for dt, and for a shorter last step
+  Eigen::VectorXd q_pred_, v_pred_, q_hat_, v_hat_, a_hat_, x_, q_stage_, v_stage_, a_stage_;
 };
-
-/// Reads the shared Newmark parameters (tolerances) from a study section.
-inline void read_newmark_tolerances(const Parameters& p, NewmarkParameters& out) {
-  out.tolerance = require_positive(p, "tolerance", p.number_or("tolerance", out.tolerance));
-  out.abs_tolerance = require_positive(p, "abs_tolerance", p.number_or("abs_tolerance", out.abs_tolerance));
-  const auto it = p.integer_or("max_iterations", out.max_iterations);
-  if (it < 1 || it > 1000) p.fail("max_iterations", "must be between 1 and 1000");
-  out.max_iterations = static_cast<int>(it);
-}
 
 }  // namespace railvib::integrators

@@ -2,11 +2,8 @@
 // acceleration rule, is the default).
 //
 // Study keys ([simulation] integrator = "newmark"; parameters in
-// [simulation.newmark]): beta = 0.25, gamma = 0.5, tolerance = 1e-10
-// (relative, on the acceleration increment), abs_tolerance = 1e-8 m/s²,
-// max_iterations = 25.
-#include <sstream>
-
+// [simulation.newmark]): beta = 0.25, gamma = 0.5, tolerance = 1e-10 (on the
+// residual, relative to the forces in play), max_iterations = 25.
 #include "common/newmark_family.hpp"
 
 namespace {
@@ -17,7 +14,7 @@ railvib::integrators::NewmarkParameters read(const railvib::Parameters& p) {
   n.beta = p.number_or("beta", 0.25);
   if (n.gamma < 0.5) p.fail("gamma", "must be >= 0.5: smaller values amplify the solution (unstable)");
   if (n.beta < 0 || n.beta > 0.5) p.fail("beta", "must be in [0, 0.5]");
-  railvib::integrators::read_newmark_tolerances(p, n);
+  n.newton = railvib::read_newton_options(p);
   return n;
 }
 
@@ -30,4 +27,4 @@ class Newmark final : public railvib::integrators::NewmarkFamily {
 
 }  // namespace
 
-RAILVIB_INTEGRATOR_PLUGIN("newmark", "1.0.0", "Newmark beta-gamma, implicit, modified Newton (default: average acceleration)", Newmark)
+RAILVIB_INTEGRATOR_PLUGIN("newmark", "2.0.0", "Newmark beta-gamma, implicit (default: average acceleration)", Newmark)

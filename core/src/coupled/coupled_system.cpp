@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 
 #include <Eigen/SparseCholesky>
 
@@ -41,6 +42,7 @@ CoupledSystem::CoupledSystem(std::shared_ptr<const vehicle::VehicleModel> vehicl
     for (int j = 0; j < track_->foundation().dofs_per_sleeper(); ++j) u[track_->foundation_dof(s, j)] = 1.0;
   }
   track_gravity_ = -vehicle::kGravity_m_s2 * (track_->M() * u);
+  weight_n_ = vehicle::kGravity_m_s2 * vehicle_->total_mass_kg - u.dot(track_gravity_);
 
   // Constant parts of the Jacobians (track blocks) and the contact border.
   auto add_block = [](std::vector<Eigen::Triplet<double>>& out, const Eigen::SparseMatrix<double>& m, int offset) {
@@ -175,9 +177,32 @@ bool CoupledSystem::acceleration(double t, const Eigen::VectorXd& q, const Eigen
 }
 
 void CoupledSystem::ground_forces(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, std::vector<double>& out) const {
+  // TrackModel::ground_force on the track segment, read in place.
   out.resize(static_cast<std::size_t>(track_->sleepers()));
-  const Eigen::VectorXd qt = q.segment(nv_, nt_), qdt = qd.segment(nv_, nt_);
-  for (int s = 0; s < track_->sleepers(); ++s) out[static_cast<std::size_t>(s)] = track_->ground_force(s, qt, qdt);
+  const bool foundation = track_->foundation().dofs_per_sleeper() > 0;
+  for (int s = 0; s < track_->sleepers(); ++s) {
+    const track::KelvinElement b = track_->ballast(s);
+    const int ds = nv_ + track_->sleeper_dof(s), df = foundation ? nv_ + track_->foundation_dof(s, 0) : -1;
+    const double dz = q[ds] - (df >= 0 ? q[df] : 0.0), dv = qd[ds] - (df >= 0 ? qd[df] : 0.0);
+    out[static_cast<std::size_t>(s)] = -(b.k_n_m * dz + b.c_ns_m * dv);
+  }
+}
+
+std::string CoupledSystem::dof_name(int i) const {
+  if (i < 0 || i >= size()) return "DOF " + std::to_string(i);
+  if (i < nv_) return "vehicle " + vehicle_->dof_names[static_cast<std::size_t>(i)];
+  const int j = i - nv_;
+  std::ostringstream m;
+  for (int k = 0; k < track_->rail_nodes(); ++k) {
+    if (track_->rail_w_dof(k) == j) m << "rail deflection at x = " << track_->rail_node_x(k) << " m";
+    if (track_->rail_theta_dof(k) == j) m << "rail rotation at x = " << track_->rail_node_x(k) << " m";
+  }
+  for (int s = 0; s < track_->sleepers(); ++s) {
+    if (track_->sleeper_dof(s) == j) m << "sleeper " << s << " (x = " << track_->sleeper_x(s) << " m)";
+    for (int l = 0; l < track_->foundation().dofs_per_sleeper(); ++l)
+      if (track_->foundation_dof(s, l) == j) m << "foundation DOF " << l << " under sleeper " << s;
+  }
+  return m.str();
 }
 
 std::pair<double, double> CoupledSystem::wheel_x_range(double t0, double t1) const {

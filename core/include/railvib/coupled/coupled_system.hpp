@@ -19,6 +19,7 @@
 // it does; a fixed border to every rail DOF would fill the LU factors).
 // Residual evaluations allocate nothing.
 #include <memory>
+#include <string>
 #include <vector>
 
 #include <Eigen/SparseCore>
@@ -51,6 +52,9 @@ class CoupledSystem final : public DynamicSystem {
   void jacobians(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd,
                  SparseMatrix& dr_dq, SparseMatrix& dr_dqd, SparseMatrix& dr_dqdd) override;
   bool acceleration(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& qd, Eigen::VectorXd& qdd) override;
+  /// g·(vehicle mass + track mass) [N]: the forces in play.
+  [[nodiscard]] double force_scale() const override { return weight_n_; }
+  [[nodiscard]] std::string dof_name(int i) const override;
 
   /// x of wheelset w at time t [m].
   [[nodiscard]] double wheel_x(int w, double t) const { return wheel_x0_[static_cast<std::size_t>(w)] + speed_ * t; }
@@ -75,6 +79,7 @@ class CoupledSystem final : public DynamicSystem {
   std::vector<int> wheel_dof_;
   multibody::Workspace ws_;
   Eigen::VectorXd track_gravity_;
+  double weight_n_ = 0;
   // Jacobian assembly (fixed patterns).
   std::vector<Eigen::Triplet<double>> constant_dq_, constant_dqd_, constant_dqdd_;
   Eigen::MatrixXd tangent_k_, tangent_c_;

@@ -18,7 +18,7 @@
 namespace railvib::plugin {
 
 /// Bumped whenever a plugin interface (Foundation, Integrator, …) changes.
-inline constexpr int kAbiVersion = 1;
+inline constexpr int kAbiVersion = 2;  // 2: DynamicSystem gained make_stage_solver, force_scale, dof_name
 
 enum class Kind : int { foundation = 1, integrator = 2 };
 

@@ -5,12 +5,23 @@
 //   r(q, q̇, q̈, t) = M(q) q̈ + h(q, q̇, t) − f(q, q̇, t) = 0
 //
 // with its Jacobian blocks ∂r/∂q, ∂r/∂q̇, ∂r/∂q̈ as sparse matrices, and,
-// for explicit schemes, the acceleration q̈ = a(q, q̇, t). Implementations
-// allocate nothing in residual() and acceleration() once constructed (the
-// integrator provides vectors of size()); jacobians() is called only when an
-// implicit scheme refreshes its iteration matrix.
+// for explicit schemes, the acceleration q̈ = a(q, q̇, t). r is linear in q̈.
+// Implementations allocate nothing in residual() and acceleration() once
+// constructed (the integrator provides vectors of size()); jacobians() is
+// called only when an implicit scheme refreshes its iteration matrix.
+//
+// Implicit schemes solve their steps through make_stage_solver()
+// (implicit_stage.hpp). The default is the general assembled Newton solver; a
+// system with exploitable structure overrides it with a faster solver of the
+// same stages (the structured-system extension). force_scale() and
+// dof_name() serve the solvers' convergence test and their messages.
+#include <memory>
+#include <string>
+
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
+
+#include <railvib/plugin/implicit_stage.hpp>
 
 namespace railvib {
 
@@ -44,6 +55,22 @@ class DynamicSystem {
     (void)qdd;
     return false;
   }
+
+  /// A solver of the implicit stages r(q̂ + c_q x, v̂ + c_v x, â + c_a x, t) = 0
+  /// with these coefficients. Default: make_newton_stage_solver(*this, …).
+  /// Throws NumericalError when the iteration matrix is singular.
+  [[nodiscard]] virtual std::unique_ptr<StageSolver> make_stage_solver(const StageCoefficients& coefficients,
+                                                                       const NewtonOptions& options) {
+    return make_newton_stage_solver(*this, coefficients, options);
+  }
+
+  /// The size of the forces in play [N] (e.g. the weight of everything that
+  /// moves): the Newton solvers converge when ‖r‖∞ ≤ tolerance · force_scale().
+  /// 0 (the default: no scale known) makes them iterate to round-off.
+  [[nodiscard]] virtual double force_scale() const { return 0.0; }
+
+  /// What DOF i is, for messages ("rail deflection at x = 12.3 m").
+  [[nodiscard]] virtual std::string dof_name(int i) const { return "DOF " + std::to_string(i); }
 };
 
 }  // namespace railvib
