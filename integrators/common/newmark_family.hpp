@@ -37,7 +37,19 @@ struct NewmarkParameters {
   double alpha_m = 0.0;
   double alpha_f = 0.0;
   NewtonOptions newton;
+  /// false: the SDK's assembled Newton solver even where the system offers a
+  /// structured one (study key `solver = "assembled"`, a cross-check).
+  bool structured = true;
 };
+
+/// Reads the keys every Newmark-family plugin shares: tolerance,
+/// max_iterations and solver = "system" (default) | "assembled".
+inline void read_family_keys(const Parameters& p, NewmarkParameters& n) {
+  n.newton = read_newton_options(p);
+  const std::string solver = p.string_or("solver", "system");
+  if (solver != "system" && solver != "assembled") p.fail("solver", "must be \"system\" or \"assembled\"");
+  n.structured = solver == "system";
+}
 
 class NewmarkFamily : public Integrator {
  public:
@@ -54,7 +66,7 @@ class NewmarkFamily : public Integrator {
     // Consistent initial acceleration: r(q0, q̇0, q̈0, t0) = 0 is a stage with
     // c_q = c_v = 0, c_a = 1 (r is linear in q̈: one Newton step).
     try {
-      auto start = system.make_stage_solver({0.0, 0.0, 1.0}, p_.newton);
+      auto start = make_solver(system, {0.0, 0.0, 1.0});
       const ImplicitStage s{state.t, &state.q, &state.qd, nullptr};
       x_.setZero();
       std::string why;
@@ -78,8 +90,15 @@ class NewmarkFamily : public Integrator {
     }
     StageSolver& solver = solver_for(system, h);
     const double beta = p_.beta, gamma = p_.gamma, am = p_.alpha_m, af = p_.alpha_f;
-    q_pred_ = s.q + h * s.qd + (h * h * (0.5 - beta)) * s.qdd;
-    v_pred_ = s.qd + (h * (1.0 - gamma)) * s.qdd;
+    {
+      const double cq = h * h * (0.5 - beta), cv = h * (1.0 - gamma);
+      const double *q = s.q.data(), *v = s.qd.data(), *a = s.qdd.data();
+      double *qp = q_pred_.data(), *vp = v_pred_.data();
+      for (Eigen::Index i = 0; i < s.q.size(); ++i) {  // the predictors, in one pass
+        qp[i] = q[i] + h * v[i] + cq * a[i];
+        vp[i] = v[i] + cv * a[i];
+      }
+    }
     ImplicitStage stage{s.t + (1.0 - af) * h, &q_pred_, &v_pred_, nullptr};
     if (af != 0.0) {
       q_hat_ = (1.0 - af) * q_pred_ + af * s.q;
@@ -110,8 +129,12 @@ class NewmarkFamily : public Integrator {
     const double af = p_.alpha_f;
     const StageCoefficients c{(1.0 - af) * p_.beta * h * h, (1.0 - af) * p_.gamma * h, 1.0 - p_.alpha_m};
     std::unique_ptr<StageSolver>& slot = h == dt_ ? solver_ : odd_;
-    if (!slot || !(slot->coefficients() == c)) slot = system.make_stage_solver(c, p_.newton);
+    if (!slot || !(slot->coefficients() == c)) slot = make_solver(system, c);
     return *slot;
+  }
+
+  std::unique_ptr<StageSolver> make_solver(DynamicSystem& system, const StageCoefficients& c) const {
+    return p_.structured ? system.make_stage_solver(c, p_.newton) : make_newton_stage_solver(system, c, p_.newton);
   }
 
   NewmarkParameters p_;

@@ -8,7 +8,7 @@
 // annihilation, the highest modes are removed in one step).
 //
 // Study keys ([simulation.generalized-alpha]): rho_inf = 0.8, tolerance,
-// max_iterations (as for newmark).
+// max_iterations, solver (as for newmark).
 #include "common/newmark_family.hpp"
 
 namespace {
@@ -21,7 +21,7 @@ railvib::integrators::NewmarkParameters read(const railvib::Parameters& p) {
   n.alpha_f = rho / (rho + 1);
   n.gamma = 0.5 - n.alpha_m + n.alpha_f;
   n.beta = 0.25 * (1 - n.alpha_m + n.alpha_f) * (1 - n.alpha_m + n.alpha_f);
-  n.newton = railvib::read_newton_options(p);
+  railvib::integrators::read_family_keys(p, n);
   return n;
 }
 

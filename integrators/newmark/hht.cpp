@@ -4,8 +4,8 @@
 // In the generalized-α form of newmark_family.hpp: α_m = 0, α_f = −α,
 // β = (1 − α)²/4, γ = ½ − α.
 //
-// Study keys ([simulation.hht]): alpha = -0.05, tolerance, max_iterations
-// (as for newmark).
+// Study keys ([simulation.hht]): alpha = -0.05, tolerance, max_iterations,
+// solver (as for newmark).
 #include "common/newmark_family.hpp"
 
 namespace {
@@ -17,7 +17,7 @@ railvib::integrators::NewmarkParameters read(const railvib::Parameters& p) {
   n.alpha_f = -alpha;
   n.beta = (1 - alpha) * (1 - alpha) / 4;
   n.gamma = 0.5 - alpha;
-  n.newton = railvib::read_newton_options(p);
+  railvib::integrators::read_family_keys(p, n);
   return n;
 }
 

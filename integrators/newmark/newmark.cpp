@@ -2,8 +2,10 @@
 // acceleration rule, is the default).
 //
 // Study keys ([simulation] integrator = "newmark"; parameters in
-// [simulation.newmark]): beta = 0.25, gamma = 0.5, tolerance = 1e-10 (on the
-// residual, relative to the forces in play), max_iterations = 25.
+// [simulation.newmark]): beta = 0.25, gamma = 0.5, tolerance = 1e-9 (on the
+// residual, relative to the forces in play), max_iterations = 25,
+// solver = "system" (the system's structured solver where it has one) or
+// "assembled" (the SDK's general Newton solver, a cross-check).
 #include "common/newmark_family.hpp"
 
 namespace {
@@ -14,7 +16,7 @@ railvib::integrators::NewmarkParameters read(const railvib::Parameters& p) {
   n.beta = p.number_or("beta", 0.25);
   if (n.gamma < 0.5) p.fail("gamma", "must be >= 0.5: smaller values amplify the solution (unstable)");
   if (n.beta < 0 || n.beta > 0.5) p.fail("beta", "must be in [0, 0.5]");
-  n.newton = railvib::read_newton_options(p);
+  railvib::integrators::read_family_keys(p, n);
   return n;
 }
 

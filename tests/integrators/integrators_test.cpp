@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/SparseCholesky>
 
 #include <railvib/host/plugin_loader.hpp>
@@ -89,7 +90,8 @@ TEST_CASE("The built-in integrators are plugins", "[integrators]") {
   std::vector<std::string> names;
   for (const auto& i : PluginLoader().list())
     if (i.kind == "integrator") names.push_back(i.name);
-  for (const char* n : {"newmark", "hht", "rk4", "dopri5"}) CHECK_THAT(names, Catch::Matchers::VectorContains(std::string(n)));
+  for (const char* n : {"newmark", "hht", "generalized-alpha", "rk4", "dopri5"})
+    CHECK_THAT(names, Catch::Matchers::VectorContains(std::string(n)));
 }
 
 TEST_CASE("Convergence orders on a damped oscillator", "[integrators]") {
@@ -98,6 +100,11 @@ TEST_CASE("Convergence orders on a damped oscillator", "[integrators]") {
   const double dt = 1.0 / 50;
   CHECK(sdof_error("newmark", dt) / sdof_error("newmark", dt / 2) == Approx(4).epsilon(0.1));
   CHECK(sdof_error("hht", dt, {{"alpha", -0.1}}) / sdof_error("hht", dt / 2, {{"alpha", -0.1}}) == Approx(4).epsilon(0.1));
+  for (double rho : {0.0, 0.5, 0.8, 1.0}) {
+    INFO("generalized-alpha, rho_inf = " << rho);
+    CHECK(sdof_error("generalized-alpha", dt, {{"rho_inf", rho}}) / sdof_error("generalized-alpha", dt / 2, {{"rho_inf", rho}}) ==
+          Approx(4).epsilon(0.1));
+  }
   CHECK(sdof_error("rk4", dt) / sdof_error("rk4", dt / 2) == Approx(16).epsilon(0.1));
   // Newmark with γ > ½ drops to first order.
   CHECK(sdof_error("newmark", dt, {{"gamma", 0.6}, {"beta", 0.3025}}) /
@@ -151,6 +158,53 @@ TEST_CASE("HHT-alpha damps unresolved high frequencies at its spectral radius", 
   CHECK(decay("newmark", 0) == Approx(1.0).epsilon(1e-6));
 }
 
+namespace {
+
+// Spectral radius of a scheme's amplification matrix on the undamped
+// oscillator q̈ + ω² q = 0 at ω·h = omega_h: the map (q, q̇/ω, q̈/ω²)_n →
+// (…)_{n+1}, taken column by column from one step of each unit state (the
+// scaling keeps the matrix O(1), so its eigenvalues are accurate).
+double spectral_radius(const std::string& name, std::initializer_list<std::pair<const char*, double>> kv, double omega_h) {
+  const double w = 1.0, h = omega_h / w;
+  LinearSystem sys(diag({1.0}), SparseMatrix(1, 1), diag({w * w}), Eigen::VectorXd::Zero(1));
+  Eigen::Matrix3d a;
+  for (int c = 0; c < 3; ++c) {
+    auto integrator = make(name, kv);
+    IntegratorState s{0.0, Eigen::VectorXd::Zero(1), Eigen::VectorXd::Zero(1), Eigen::VectorXd::Zero(1)};
+    integrator->initialize(sys, s, h);
+    s.q[0] = c == 0 ? 1.0 : 0.0;  // any state (q̈ need not be consistent: the map is linear)
+    s.qd[0] = c == 1 ? w : 0.0;
+    s.qdd[0] = c == 2 ? w * w : 0.0;
+    std::string why;
+    REQUIRE(integrator->step(sys, s, 1e300, why));
+    a.col(c) << s.q[0], s.qd[0] / w, s.qdd[0] / (w * w);
+  }
+  return Eigen::EigenSolver<Eigen::Matrix3d>(a).eigenvalues().cwiseAbs().maxCoeff();
+}
+
+}  // namespace
+
+TEST_CASE("Generalized-alpha and HHT damp the highest frequencies at their spectral radius at infinity", "[integrators]") {
+  // Closed forms (Chung & Hulbert 1993; Hilber, Hughes & Taylor 1977): as
+  // ω h → ∞ the eigenvalues of the amplification matrix tend to −ρ∞
+  // (generalized-α: all three) and to (1 + α)/(1 − α) in modulus (HHT). The
+  // limit is defective (a Jordan block, triple at ρ∞ = 0), so at ω h = 1e9
+  // the eigenvalues sit within (ω h)^(-2/3) = 1e-6 of it, and round-off
+  // (1e-16 in the matrix) moves them by its cube root, 5e-6: 1e-4.
+  for (double rho : {0.0, 0.3, 0.6, 0.8, 1.0}) {
+    INFO("rho_inf = " << rho);
+    CHECK(spectral_radius("generalized-alpha", {{"rho_inf", rho}}, 1e9) == Approx(rho).margin(1e-4));
+  }
+  for (double alpha : {-1.0 / 3.0, -0.1, 0.0}) {
+    INFO("alpha = " << alpha);
+    CHECK(spectral_radius("hht", {{"alpha", alpha}}, 1e9) == Approx((1 + alpha) / (1 - alpha)).margin(1e-4));
+  }
+  // And at resolved frequencies the radius is 1 − O((ω h)^4) for ρ∞ < 1
+  // (the low modes are barely damped), 1 exactly for the average rule.
+  CHECK(spectral_radius("generalized-alpha", {{"rho_inf", 0.8}}, 0.05) == Approx(1.0).margin(1e-5));
+  CHECK(spectral_radius("generalized-alpha", {{"rho_inf", 1.0}}, 3.0) == Approx(1.0).margin(1e-12));
+}
+
 TEST_CASE("An explicit step above the stability limit fails with a clear reason", "[integrators]") {
   const double w = 1000;  // RK4 limit: dt < 2.785/ω ≈ 2.8 ms
   LinearSystem sys(diag({1.0}), SparseMatrix(1, 1), diag({w * w}), Eigen::VectorXd::Zero(1));
@@ -165,7 +219,7 @@ TEST_CASE("An explicit step above the stability limit fails with a clear reason"
 }
 
 TEST_CASE("A NaN appearing mid-run stops the integration with its time", "[integrators]") {
-  for (const char* name : {"newmark", "hht", "rk4", "dopri5"}) {
+  for (const char* name : {"newmark", "hht", "generalized-alpha", "rk4", "dopri5"}) {
     LinearSystem sys(diag({1.0}), diag({0.1}), diag({10.0}), Eigen::VectorXd::Zero(1));
     sys.nan_after = 0.5;
     auto integrator = make(name);
@@ -184,6 +238,10 @@ TEST_CASE("A NaN appearing mid-run stops the integration with its time", "[integ
 TEST_CASE("Integrator parameters are checked", "[integrators]") {
   CHECK_THROWS_WITH(make("newmark", {{"gamma", 0.4}}), Contains("simulation.newmark.gamma") && Contains("unstable"));
   CHECK_THROWS_WITH(make("hht", {{"alpha", -0.5}}), Contains("alpha: must be in [-1/3, 0]"));
+  CHECK_THROWS_WITH(make("generalized-alpha", {{"rho_inf", 1.2}}), Contains("simulation.generalized-alpha.rho_inf: must be in [0, 1]"));
+  CHECK_THROWS_WITH(make("generalized-alpha", {{"rho_inf", -0.1}}), Contains("simulation.generalized-alpha.rho_inf: must be in [0, 1]"));
+  CHECK_THROWS_WITH(make("newmark", {{"tolerance", 0.5}}), Contains("simulation.newmark.tolerance"));
+  CHECK_THROWS_WITH(make("newmark", {{"max_iterations", 0}}), Contains("simulation.newmark.max_iterations"));
   CHECK_THROWS_WITH(make("dopri5", {{"rel_tolerance", -1}}), Contains("must be > 0"));
   CHECK_THROWS_WITH(make("rk4", {{"order", 4}}), Contains("simulation.rk4.order: unknown key"));
 }

@@ -8,6 +8,8 @@
 
 #include <railvib/multibody/dynamics.hpp>
 
+#include "contact_stage_solver.hpp"
+
 namespace railvib::coupled {
 
 struct CoupledSystem::MassSolver {
@@ -87,9 +89,8 @@ double CoupledSystem::rail_height(const track::RailPoint& p, const Eigen::Vector
 }
 
 double CoupledSystem::penetration(int w, double t, const Eigen::VectorXd& q) const {
-  const double x = wheel_x(w, t);
-  const auto p = track_->locate(x);
-  return rail_height(p, q) - q[wheel_dof_[static_cast<std::size_t>(w)]] + profile_.height(x);
+  const auto p = track_->locate(wheel_x(w, t));
+  return rail_height(p, q) - q[wheel_dof_[static_cast<std::size_t>(w)]] + surface_height(w, t);
 }
 
 double CoupledSystem::contact_force(int w, double t, const Eigen::VectorXd& q) const {
@@ -109,9 +110,8 @@ void CoupledSystem::residual(double t, const Eigen::VectorXd& q, const Eigen::Ve
   rt.noalias() += track_->K() * q.segment(nv_, nt_);
   rt -= track_gravity_;
   for (int w = 0; w < wheelsets(); ++w) {
-    const double x = wheel_x(w, t);
-    const auto p = track_->locate(x);
-    const double d = rail_height(p, q) - q[wheel_dof_[static_cast<std::size_t>(w)]] + profile_.height(x);
+    const auto p = track_->locate(wheel_x(w, t));
+    const double d = rail_height(p, q) - q[wheel_dof_[static_cast<std::size_t>(w)]] + surface_height(w, t);
     if (d <= 0) continue;
     const double n = 2.0 * hertz_ * d * std::sqrt(d);
     r[wheel_dof_[static_cast<std::size_t>(w)]] -= n;
@@ -165,6 +165,12 @@ void CoupledSystem::jacobians(double t, const Eigen::VectorXd& q, const Eigen::V
   dr_dq.setFromTriplets(k.begin(), k.end());
   dr_dqd.setFromTriplets(c.begin(), c.end());
   dr_dqdd.setFromTriplets(m.begin(), m.end());
+}
+
+std::unique_ptr<StageSolver> CoupledSystem::make_stage_solver(const StageCoefficients& coefficients,
+                                                             const NewtonOptions& options) {
+  if (auto s = make_contact_stage_solver(*this, coefficients, options)) return s;
+  return make_newton_stage_solver(*this, coefficients, options);
 }
 
 bool CoupledSystem::acceleration(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& qd, Eigen::VectorXd& qdd) {

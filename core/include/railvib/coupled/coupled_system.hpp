@@ -15,9 +15,13 @@
 // f_grav is the track's own weight (consistent load −g·M_t·u_z).
 //
 // The Jacobian couples each wheelset only to the rail element under it now,
-// so its pattern changes as the train rolls (integrators re-analyse it when
-// it does; a fixed border to every rail DOF would fill the LU factors).
-// Residual evaluations allocate nothing.
+// so its pattern changes as the train rolls (the assembled Newton solver
+// re-analyses it when it does; a fixed border to every rail DOF would fill
+// the LU factors). Implicit integrators do not need it on this system:
+// make_stage_solver() returns the structured solver of the fast step
+// (contact_stage_solver.cpp, docs/simulation.md): the linear track
+// factorised once per step size, the contacts solved as a small problem on
+// the wheelsets. Residual evaluations and stages allocate nothing.
 #include <memory>
 #include <string>
 #include <vector>
@@ -52,10 +56,29 @@ class CoupledSystem final : public DynamicSystem {
   void jacobians(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd,
                  SparseMatrix& dr_dq, SparseMatrix& dr_dqd, SparseMatrix& dr_dqdd) override;
   bool acceleration(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& qd, Eigen::VectorXd& qdd) override;
+  /// The structured solver (falls back to the assembled Newton solver when
+  /// an iteration matrix is not positive definite).
+  [[nodiscard]] std::unique_ptr<StageSolver> make_stage_solver(const StageCoefficients& coefficients,
+                                                               const NewtonOptions& options) override;
   /// g·(vehicle mass + track mass) [N]: the forces in play.
   [[nodiscard]] double force_scale() const override { return weight_n_; }
   [[nodiscard]] std::string dof_name(int i) const override;
 
+  /// What the rail surface adds to the penetration of wheelset w at time t
+  /// [m]: the irregularity under it. (A defect of the wheel itself, following
+  /// its rotation x_w/R, would add here: every contact evaluation goes
+  /// through this.)
+  [[nodiscard]] double surface_height(int w, double t) const { return profile_.height(wheel_x(w, t)); }
+  /// Coordinate of wheelset w's bounce in q.
+  [[nodiscard]] int wheel_dof(int w) const { return wheel_dof_[static_cast<std::size_t>(w)]; }
+  /// Single-wheel Hertz constant K_Hz [N/m^1.5].
+  [[nodiscard]] double hertz_constant() const noexcept { return hertz_; }
+  /// The track's own weight as consistent nodal loads (track DOFs) [N].
+  [[nodiscard]] const Eigen::VectorXd& track_gravity() const noexcept { return track_gravity_; }
+  /// The vehicle's tangent K = ∂(h − g)/∂q, C = ∂(h − g)/∂q̇ at q = q̇ = 0
+  /// (vehicle DOFs; dense).
+  [[nodiscard]] const Eigen::MatrixXd& nominal_tangent_k() const noexcept { return tangent_k_; }
+  [[nodiscard]] const Eigen::MatrixXd& nominal_tangent_c() const noexcept { return tangent_c_; }
   /// x of wheelset w at time t [m].
   [[nodiscard]] double wheel_x(int w, double t) const { return wheel_x0_[static_cast<std::size_t>(w)] + speed_ * t; }
   /// Penetration δ_w [m] (> 0: in contact).

@@ -48,7 +48,7 @@ struct StageCoefficients {
 };
 
 struct NewtonOptions {
-  double tolerance = 1e-10;  ///< on ‖r‖∞, relative to DynamicSystem::force_scale()
+  double tolerance = 1e-9;  ///< on ‖r‖∞, relative to DynamicSystem::force_scale()
   int max_iterations = 25;
   /// Modified Newton (assembled solver): the iteration matrix is rebuilt at
   /// the next stage when one needs more iterations than this.

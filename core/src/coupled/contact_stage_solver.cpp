@@ -1,0 +1,527 @@
+// The coupled system's structured implicit-stage solver (docs/simulation.md,
+// "Fast step"). A stage r(q̂ + c_q x, v̂ + c_v x, â + c_a x, t) = 0 of
+// r = [r_v; r_t] (coupled_system.hpp) is solved as
+//
+//  1. the track, linear and constant: S_t x_t = b_t − Φᵀ N with
+//     S_t = c_a M_t + c_v C_t + c_q K_t factorised once (banded LDLᵀ) and
+//     b_t = f_grav − M_t â_t − C_t v̂_t − K_t q̂_t; so x_t = x_t⁰ − Z_t Φᵀ N and
+//     the rail height under wheel w is z_w⁰ − c_q Σ_j (φ_w Z_t φ_jᵀ) N_j:
+//     one solve per stage, and the rail flexibility at the wheels read from
+//     the band of Z_t = S_t⁻¹ (BandedInverse);
+//  2. the vehicle, nearly linear (small pitch, linear suspensions): modified
+//     Newton with S_v = c_a M_v + c_v C_v + c_q K_v at the nominal
+//     configuration (factorised once), its residual evaluated exactly;
+//  3. the contacts, the only strong nonlinearity: at each vehicle iteration
+//     the Hertz laws N_w = 2 K_Hz δ_w^{3/2} with the linear responses of
+//     track and vehicle eliminated, δ(N) = δ⁰ − F N, F = c_q (Φ Z_t Φᵀ + Eᵀ Z_v E)
+//     (nw × nw), solved to round-off by Newton (on the diagonal of I + D F,
+//     which dominates; the full matrix if that is slow).
+//
+// The track equations hold exactly for any N, so the stage's residual is the
+// vehicle's r_v and the contact mismatch H(δ) − N: both are tested, scaled by
+// the force scale. Nothing is assembled and nothing allocated per stage.
+#include "contact_stage_solver.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include <Eigen/LU>
+
+#include <railvib/coupled/banded_ldlt.hpp>
+#include <railvib/multibody/dynamics.hpp>
+
+namespace railvib::coupled {
+
+namespace {
+
+// Beyond this normalised size the entries of S⁻¹ are dropped (2⁻⁵⁶: a
+// sixteenth of the unit round-off of the entries kept).
+constexpr double kInverseCutoff = 0x1p-56;
+
+// y = f − (M a + C v + K q) for constant sparse M, C, K. Stored by
+// diagonals (DIA) when the diagonals holding entries are at least half full
+// — streaming loops that the compiler vectorises: the rigid-subgrade track —
+// else by rows (CSR, one index list for the three): the CLM track, whose
+// foundation coupling sits on a far, nearly empty diagonal.
+class ConstantOperator {
+ public:
+  void build(const Eigen::SparseMatrix<double>& M, const Eigen::SparseMatrix<double>& C,
+             const Eigen::SparseMatrix<double>& K) {
+    n_ = static_cast<int>(M.rows());
+    Eigen::SparseMatrix<double, Eigen::RowMajor> pattern = (M.cwiseAbs() + C.cwiseAbs() + K.cwiseAbs()).eval();
+    pattern.makeCompressed();
+    std::vector<char> used(static_cast<std::size_t>(2 * n_ + 1), 0);
+    for (int i = 0; i < n_; ++i)
+      for (int e = pattern.outerIndexPtr()[i]; e < pattern.outerIndexPtr()[i + 1]; ++e)
+        used[static_cast<std::size_t>(pattern.innerIndexPtr()[e] - i + n_)] = 1;
+    offset_.clear();
+    for (int o = -n_; o <= n_; ++o)
+      if (used[static_cast<std::size_t>(o + n_)]) offset_.push_back(o);
+    diagonal_ = static_cast<double>(pattern.nonZeros()) >= 0.5 * static_cast<double>(offset_.size()) * n_;
+    if (diagonal_) {
+      start_.clear();
+      col_.clear();
+    } else {
+      start_.assign(pattern.outerIndexPtr(), pattern.outerIndexPtr() + n_ + 1);
+      col_.assign(pattern.innerIndexPtr(), pattern.innerIndexPtr() + pattern.nonZeros());
+    }
+    const std::size_t size = diagonal_ ? offset_.size() * static_cast<std::size_t>(n_) : col_.size();
+    m_.assign(size, 0.0);
+    c_.assign(size, 0.0);
+    k_.assign(size, 0.0);
+    std::vector<int> slot(static_cast<std::size_t>(2 * n_ + 1), -1);
+    for (std::size_t d = 0; d < offset_.size(); ++d) slot[static_cast<std::size_t>(offset_[d] + n_)] = static_cast<int>(d);
+    auto fill = [&](const Eigen::SparseMatrix<double>& a, std::vector<double>& out) {
+      for (int j = 0; j < a.outerSize(); ++j)
+        for (Eigen::SparseMatrix<double>::InnerIterator it(a, j); it; ++it) {
+          const int i = static_cast<int>(it.row());
+          std::size_t at = 0;
+          if (diagonal_) {
+            at = static_cast<std::size_t>(slot[static_cast<std::size_t>(j - i + n_)]) * n_ + i;
+          } else {
+            const int* b = col_.data() + start_[static_cast<std::size_t>(i)];
+            const int* e = col_.data() + start_[static_cast<std::size_t>(i) + 1];
+            at = static_cast<std::size_t>(std::lower_bound(b, e, j) - col_.data());
+          }
+          out[at] += it.value();
+        }
+    };
+    fill(M, m_);
+    fill(C, c_);
+    fill(K, k_);
+  }
+
+  /// y = f − (M a + C v + K q); f and a may be null (zero).
+  void residual(const double* __restrict f, const double* __restrict q, const double* __restrict v,
+                const double* __restrict a, double* __restrict y) const {
+    if (!diagonal_) {
+      for (int i = 0; i < n_; ++i) {
+        double s = 0;
+        const int b = start_[static_cast<std::size_t>(i)], e = start_[static_cast<std::size_t>(i) + 1];
+        for (int x = b; x < e; ++x) {
+          const auto j = static_cast<std::size_t>(col_[static_cast<std::size_t>(x)]);
+          s += c_[static_cast<std::size_t>(x)] * v[j] + k_[static_cast<std::size_t>(x)] * q[j];
+        }
+        if (a != nullptr)
+          for (int x = b; x < e; ++x) s += m_[static_cast<std::size_t>(x)] * a[col_[static_cast<std::size_t>(x)]];
+        y[i] = (f != nullptr ? f[i] : 0.0) - s;
+      }
+      return;
+    }
+    for (int i = 0; i < n_; ++i) y[i] = f != nullptr ? f[i] : 0.0;
+    for (std::size_t d = 0; d < offset_.size(); ++d) {
+      const int o = offset_[d], lo = std::max(0, -o), hi = std::min(n_, n_ - o);
+      const double* __restrict cd = c_.data() + d * static_cast<std::size_t>(n_);
+      const double* __restrict kd = k_.data() + d * static_cast<std::size_t>(n_);
+      for (int i = lo; i < hi; ++i) y[i] -= cd[i] * v[i + o] + kd[i] * q[i + o];
+      if (a != nullptr) {
+        const double* __restrict md = m_.data() + d * static_cast<std::size_t>(n_);
+        for (int i = lo; i < hi; ++i) y[i] -= md[i] * a[i + o];
+      }
+    }
+  }
+
+ private:
+  int n_ = 0;
+  bool diagonal_ = true;
+  std::vector<int> offset_;       ///< DIA: j − i of each stored diagonal (entry (i, i + o) at [d n + i])
+  std::vector<int> start_, col_;  ///< CSR
+  std::vector<double> m_, c_, k_;
+};
+
+class ContactStageSolverImpl final : public StageSolver {
+ public:
+  ContactStageSolverImpl(CoupledSystem& sys, const StageCoefficients& c, const NewtonOptions& o)
+      : sys_(sys), c_(c), o_(o), ws_(sys.vehicle().mb) {}
+
+
+  /// False when an iteration matrix is not positive definite.
+  bool prepare() {
+    const auto& track = sys_.track();
+    nv_ = sys_.vehicle_dofs();
+    nt_ = sys_.track_dofs();
+    nw_ = sys_.wheelsets();
+    Eigen::SparseMatrix<double> st = c_.c_a * track.M() + c_.c_v * track.C() + c_.c_q * track.K();
+    if (!track_lu_.compute(st)) return false;
+    // Without c_q the contacts do not feel the track's flexibility (the
+    // stage of a consistent initial acceleration): no Z_t, a second solve.
+    flexible_ = c_.c_q != 0.0;
+    if (flexible_) track_z_.compute(track_lu_, kInverseCutoff);
+    track_rows_.build(track.M(), track.C(), track.K());
+    // Vehicle: M at the nominal configuration (constant in the absolute
+    // coordinates of eqs. 19–36), K and C its tangent there.
+    const Eigen::VectorXd q0 = Eigen::VectorXd::Zero(nv_);
+    multibody::evaluate(sys_.vehicle().mb, ws_, q0, q0, 0.0);
+    const Eigen::MatrixXd& kv = sys_.nominal_tangent_k();
+    const Eigen::MatrixXd& cv = sys_.nominal_tangent_c();
+    Eigen::MatrixXd sv = c_.c_a * Eigen::MatrixXd(ws_.M) + c_.c_v * cv + c_.c_q * kv;
+    vehicle_rows_.build(ws_.M, cv.sparseView(), kv.sparseView());
+    if (!vehicle_lu_.compute(sv)) return false;
+    vehicle_z_.compute(vehicle_lu_, kInverseCutoff);
+
+    xt_.resize(nt_);
+    bt_.resize(nt_);
+    xv_.resize(nv_);
+    rv_.resize(nv_);
+    dv_.resize(nv_);
+    for (Eigen::VectorXd* z : {&r_last_, &q_last_, &v_last_, &a_last_, &dq_, &dvel_, &da_}) z->setZero(nv_);
+    wheel_.resize(static_cast<std::size_t>(nw_));
+    n_.setZero(nw_);
+    n_new_.setZero(nw_);
+    dn_.setZero(nw_);
+    g_.setZero(nw_);
+    dh_.setZero(nw_);
+    delta_base_.setZero(nw_);
+    ft_.setZero(nw_, nw_);
+    fv_.setZero(nw_, nw_);
+    f_.setZero(nw_, nw_);
+    jac_.setZero(nw_, nw_);
+    lu_ = Eigen::PartialPivLU<Eigen::MatrixXd>(nw_);
+    for (int w = 0; w < nw_; ++w)
+      for (int j = 0; j < nw_; ++j) fv_(w, j) = c_.c_q * vehicle_z_(sys_.wheel_dof(w), sys_.wheel_dof(j));
+    return true;
+  }
+
+  const StageCoefficients& coefficients() const override { return c_; }
+  int iterations() const override { return iterations_; }
+
+  bool solve(const ImplicitStage& s, Eigen::VectorXd& x, Eigen::VectorXd& q, Eigen::VectorXd& v, Eigen::VectorXd& a,
+             std::string& why) override {
+    const Eigen::VectorXd &qh = *s.q_hat, &vh = *s.v_hat;
+    const double* ah = s.a_hat != nullptr ? s.a_hat->data() : nullptr;
+    const double tol = o_.tolerance * sys_.force_scale();
+    iterations_ = 0;
+
+    // 1. Track response without contact forces, and the rail at the wheels.
+    track_rows_.residual(sys_.track_gravity().data(), qh.data() + nv_, vh.data() + nv_, ah != nullptr ? ah + nv_ : nullptr,
+                         xt_.data());
+    if (!flexible_) bt_ = xt_;
+    track_lu_.solve_in_place(xt_.data());
+    locate_wheels(s.t, qh);
+    flexibility();
+
+    // 2.–3. Vehicle iterations with the contacts solved exactly inside.
+    xv_ = x.head(nv_);
+    double previous = std::numeric_limits<double>::infinity();
+    for (int it = 0; it < o_.max_iterations; ++it) {
+      vehicle_state(s, xv_, q, v, a);
+      const bool estimate = it == 0 && have_last_;
+      if (estimate) {
+        // The first iterate's vehicle residual from the last exact one and
+        // the nominal tangent: it only seeds the Newton step, the stage is
+        // accepted on exact residuals.
+        for (int i = 0; i < nv_; ++i) {
+          dq_[i] = q[i] - q_last_[i];
+          dvel_[i] = v[i] - v_last_[i];
+          da_[i] = a[i] - a_last_[i];
+        }
+        vehicle_rows_.residual(nullptr, dq_.data(), dvel_.data(), da_.data(), rv_.data());
+        rv_ = r_last_ - rv_;
+      } else {
+        multibody::evaluate(sys_.vehicle().mb, ws_, q.head(nv_), v.head(nv_), s.t);
+        rv_.noalias() = ws_.M * a.head(nv_);
+        rv_ += ws_.h - ws_.g;
+        r_last_ = rv_;
+        q_last_ = q.head(nv_);
+        v_last_ = v.head(nv_);
+        a_last_ = a.head(nv_);
+        have_last_ = true;
+      }
+      double mismatch = 0;
+      int worst_wheel = -1;
+      for (int w = 0; w < nw_; ++w) {
+        rv_[sys_.wheel_dof(w)] -= n_[w];
+        const double m = std::abs(hertz(penetration(w, q)) - n_[w]);
+        if (!(m <= mismatch)) {
+          mismatch = m;
+          worst_wheel = w;
+        }
+      }
+      ++iterations_;
+      const double residual = rv_.lpNorm<Eigen::Infinity>();
+      if (!std::isfinite(residual) || !std::isfinite(mismatch)) {
+        std::ostringstream m;
+        m << "non-finite residual at t = " << s.t << " s (the model produced NaN or Inf)";
+        why = m.str();
+        return false;
+      }
+      if (!estimate && residual <= tol && mismatch <= tol) return finish(s, x, q, v, a, why);
+
+      // Vehicle: modified Newton step at the current contact forces …
+      dv_ = rv_;
+      vehicle_lu_.solve_in_place(dv_.data());
+      xv_ -= dv_;
+      // … then the contact forces that the linear responses of the vehicle
+      // and the track make consistent with the Hertz laws.
+      for (int w = 0; w < nw_; ++w) {
+        const auto& c = wheel_[static_cast<std::size_t>(w)];
+        const double z_wheel = qh[sys_.wheel_dof(w)] + c_.c_q * xv_[sys_.wheel_dof(w)];
+        delta_base_[w] = c.z_free - z_wheel + c.surface + fv_.col(w).dot(n_);
+      }
+      if (!solve_contacts(tol)) {
+        std::ostringstream m;
+        m << "the contact forces did not converge at t = " << s.t << " s (try a smaller dt)";
+        why = m.str();
+        return false;
+      }
+      dn_ = n_new_ - n_;
+      for (int w = 0; w < nw_; ++w) {
+        if (dn_[w] == 0.0) continue;
+        const int d = sys_.wheel_dof(w), wz = vehicle_z_.width();
+        const double* z = vehicle_z_.row(d);
+        for (int j = std::max(0, d - wz); j <= std::min(nv_ - 1, d + wz); ++j) xv_[j] += dn_[w] * z[j - d + wz];
+      }
+      n_ = n_new_;
+      const double step = std::max((dv_.lpNorm<Eigen::Infinity>()) / std::max(xv_.lpNorm<Eigen::Infinity>(), 1e-300),
+                                   dn_.lpNorm<Eigen::Infinity>() / std::max(n_.lpNorm<Eigen::Infinity>(), 1e-300));
+      if (!estimate && increments_at_round_off(step, previous)) {
+        vehicle_state(s, xv_, q, v, a);
+        return finish(s, x, q, v, a, why);
+      }
+      previous = step;
+      if (it + 1 == o_.max_iterations) {
+        Eigen::Index worst = 0;
+        rv_.cwiseAbs().maxCoeff(&worst);
+        std::ostringstream m;
+        m << "Newton iterations did not converge in " << o_.max_iterations << " iterations at t = " << s.t
+          << " s: largest residual ";
+        if (mismatch > std::abs(rv_[worst]) && worst_wheel >= 0)
+          m << mismatch << " N in the contact of wheelset " << worst_wheel;
+        else
+          m << std::abs(rv_[worst]) << " at " << sys_.dof_name(static_cast<int>(worst));
+        m << " (tolerance " << tol << "; try a smaller dt)";
+        why = m.str();
+      }
+    }
+    return false;
+  }
+
+ private:
+  struct Wheel {
+    int element = -1;           ///< rail element under the wheel (−1: rigid rail)
+    std::array<int, 4> dof{};   ///< track-local DOFs (−1: clamped)
+    std::array<double, 4> phi{};
+    double z_free = 0;          ///< rail height without contact forces [m]
+    double surface = 0;         ///< irregularity (and defects) under the wheel [m]
+  };
+
+  static bool increments_at_round_off(double step, double previous) {
+    // As the assembled solver: at the last bits, or no longer halving deep
+    // inside the converged range (relative increments).
+    return step <= 64 * std::numeric_limits<double>::epsilon() || (step > 0.5 * previous && step <= 1e-8);
+  }
+
+  double hertz(double delta) const { return delta > 0 ? 2.0 * sys_.hertz_constant() * delta * std::sqrt(delta) : 0.0; }
+
+  // δ_w at the stage state q, the track part of q from x_t⁰ and the current N.
+  double penetration(int w, const Eigen::VectorXd& q) const {
+    const auto& c = wheel_[static_cast<std::size_t>(w)];
+    return c.z_free - ft_.col(w).dot(n_) - q[sys_.wheel_dof(w)] + c.surface;
+  }
+
+  void vehicle_state(const ImplicitStage& s, const Eigen::VectorXd& xv, Eigen::VectorXd& q, Eigen::VectorXd& v,
+                     Eigen::VectorXd& a) const {
+    q.head(nv_) = s.q_hat->head(nv_) + c_.c_q * xv;
+    v.head(nv_) = s.v_hat->head(nv_) + c_.c_v * xv;
+    if (s.a_hat != nullptr) a.head(nv_) = s.a_hat->head(nv_) + c_.c_a * xv;
+    else a.head(nv_) = c_.c_a * xv;
+  }
+
+  void locate_wheels(double t, const Eigen::VectorXd& qh) {
+    for (int w = 0; w < nw_; ++w) {
+      auto& c = wheel_[static_cast<std::size_t>(w)];
+      const double xw = sys_.wheel_x(w, t);
+      const track::RailPoint p = sys_.track().locate(xw);
+      c.element = p.element;
+      c.dof = p.dof;
+      c.phi = p.N;
+      c.surface = sys_.surface_height(w, t);
+      c.z_free = 0;
+      if (p.element < 0) continue;
+      for (int i = 0; i < 4; ++i)
+        if (p.dof[static_cast<std::size_t>(i)] >= 0) {
+          const int d = p.dof[static_cast<std::size_t>(i)];
+          c.z_free += p.N[static_cast<std::size_t>(i)] * (qh[nv_ + d] + c_.c_q * xt_[d]);
+        }
+    }
+  }
+
+  // F_t = c_q Φ Z_t Φᵀ between the wheels on the flexible rail, and F = F_t + F_v.
+  void flexibility() {
+    if (!flexible_) {
+      f_ = fv_;
+      return;
+    }
+    const int wz = track_z_.width();
+    for (int w = 0; w < nw_; ++w) {
+      const auto& a = wheel_[static_cast<std::size_t>(w)];
+      for (int j = w; j < nw_; ++j) {
+        const auto& b = wheel_[static_cast<std::size_t>(j)];
+        double f = 0;
+        if (a.element >= 0 && b.element >= 0) {
+          for (int i = 0; i < 4; ++i) {
+            const int di = a.dof[static_cast<std::size_t>(i)];
+            if (di < 0) continue;
+            for (int k = 0; k < 4; ++k) {
+              const int dk = b.dof[static_cast<std::size_t>(k)];
+              if (dk < 0 || std::abs(dk - di) > wz) continue;
+              f += a.phi[static_cast<std::size_t>(i)] * track_z_(di, dk) * b.phi[static_cast<std::size_t>(k)];
+            }
+          }
+        }
+        ft_(w, j) = ft_(j, w) = c_.c_q * f;
+      }
+    }
+    f_ = ft_ + fv_;
+  }
+
+  // N = H(δ_base − F N) for n_new_, from n_. Newton on the diagonal of
+  // I + D F (D = dH/dδ): the wheels interact only through the suspensions
+  // and the rail between them, far less than each with its own contact; the
+  // full matrix takes over if the iterations stop contracting fast.
+  bool solve_contacts(double tol) {
+    n_new_ = n_;
+    const double target = 1e-3 * tol;
+    double previous = std::numeric_limits<double>::infinity();
+    for (int it = 0; it < 60; ++it) {
+      double worst = 0;
+      for (int w = 0; w < nw_; ++w) {
+        const double delta = delta_base_[w] - f_.col(w).dot(n_new_);  // F symmetric
+        double h = 0, dh = 0;
+        if (delta > 0) {
+          const double r = std::sqrt(delta);
+          h = 2.0 * sys_.hertz_constant() * delta * r;
+          dh = 3.0 * sys_.hertz_constant() * r;
+        }
+        g_[w] = n_new_[w] - h;
+        dh_[w] = dh;
+        worst = std::max(worst, std::abs(g_[w]));
+      }
+      if (worst <= target || worst <= 4 * std::numeric_limits<double>::epsilon() * n_new_.lpNorm<Eigen::Infinity>())
+        return true;
+      if (it < 8 && worst < 0.1 * previous + target) {
+        for (int w = 0; w < nw_; ++w) n_new_[w] -= g_[w] / (1.0 + dh_[w] * f_(w, w));
+      } else {
+        jac_ = dh_.asDiagonal() * f_;
+        jac_.diagonal().array() += 1.0;
+        lu_.compute(jac_);
+        dn_ = lu_.solve(g_);
+        n_new_ -= dn_;
+      }
+      previous = worst;
+      if (!std::isfinite(worst)) return false;
+    }
+    return false;
+  }
+
+  bool finish(const ImplicitStage& s, Eigen::VectorXd& x, Eigen::VectorXd& q, Eigen::VectorXd& v, Eigen::VectorXd& a,
+              std::string& why) {
+    if (!flexible_) {
+      xt_ = bt_;
+      for (int w = 0; w < nw_; ++w) {
+        const auto& c = wheel_[static_cast<std::size_t>(w)];
+        if (c.element < 0) continue;
+        for (int i = 0; i < 4; ++i)
+          if (c.dof[static_cast<std::size_t>(i)] >= 0) xt_[c.dof[static_cast<std::size_t>(i)]] -= n_[w] * c.phi[static_cast<std::size_t>(i)];
+      }
+      track_lu_.solve_in_place(xt_.data());
+    }
+    // The track's response to the contact forces, from the rows of Z_t: the
+    // four DOFs of a wheel's element together where their rows overlap.
+    const int wz = flexible_ ? track_z_.width() : 0;
+    for (int w = 0; w < nw_ && flexible_; ++w) {
+      const auto& c = wheel_[static_cast<std::size_t>(w)];
+      if (c.element < 0 || n_[w] == 0.0) continue;
+      int used = 0, dmin = nt_, dmax = -1;
+      std::array<int, 4> d{};
+      std::array<double, 4> f{};
+      std::array<const double*, 4> z{};
+      for (int i = 0; i < 4; ++i) {
+        if (c.dof[static_cast<std::size_t>(i)] < 0) continue;
+        d[static_cast<std::size_t>(used)] = c.dof[static_cast<std::size_t>(i)];
+        f[static_cast<std::size_t>(used)] = n_[w] * c.phi[static_cast<std::size_t>(i)];
+        z[static_cast<std::size_t>(used)] = track_z_.row(d[static_cast<std::size_t>(used)]) + wz - d[static_cast<std::size_t>(used)];
+        dmin = std::min(dmin, d[static_cast<std::size_t>(used)]);
+        dmax = std::max(dmax, d[static_cast<std::size_t>(used)]);
+        ++used;
+      }
+      // z[a][j] = Z(d_a, j) for |j − d_a| ≤ wz.
+      const int lo = std::max(0, dmax - wz), hi = std::min(nt_ - 1, dmin + wz);
+      if (used == 4 && lo <= hi) {
+        for (int j = lo; j <= hi; ++j) xt_[j] -= f[0] * z[0][j] + f[1] * z[1][j] + f[2] * z[2][j] + f[3] * z[3][j];
+      } else if (lo <= hi) {
+        for (int a = 0; a < used; ++a)
+          for (int j = lo; j <= hi; ++j) xt_[j] -= f[static_cast<std::size_t>(a)] * z[static_cast<std::size_t>(a)][j];
+      }
+      for (int a = 0; a < used; ++a) {  // the fringes outside the common range
+        const auto aa = static_cast<std::size_t>(a);
+        const int first = std::max(0, d[aa] - wz), last = std::min(nt_ - 1, d[aa] + wz);
+        if (lo > hi) {  // no common range (a band narrower than the element)
+          for (int j = first; j <= last; ++j) xt_[j] -= f[aa] * z[aa][j];
+          continue;
+        }
+        for (int j = first; j < lo; ++j) xt_[j] -= f[aa] * z[aa][j];
+        for (int j = hi + 1; j <= last; ++j) xt_[j] -= f[aa] * z[aa][j];
+      }
+    }
+    x.head(nv_) = xv_;
+    // x, q, v, a of the track in one pass (and a sum that a NaN or Inf
+    // anywhere would make non-finite).
+    {
+      const double *qh = s.q_hat->data() + nv_, *vh = s.v_hat->data() + nv_;
+      const double* ah = s.a_hat != nullptr ? s.a_hat->data() + nv_ : nullptr;
+      double *xo = x.data() + nv_, *qo = q.data() + nv_, *vo = v.data() + nv_, *ao = a.data() + nv_;
+      const double cq = c_.c_q, cv = c_.c_v, ca = c_.c_a;
+      double sum = 0;
+      for (int i = 0; i < nt_; ++i) {
+        const double xi = xt_[i];
+        xo[i] = xi;
+        qo[i] = qh[i] + cq * xi;
+        vo[i] = vh[i] + cv * xi;
+        ao[i] = (ah != nullptr ? ah[i] : 0.0) + ca * xi;
+        sum += xi;
+      }
+      finite_ = std::isfinite(sum);
+    }
+    x.head(nv_) = xv_;
+    if (!finite_) {
+      std::ostringstream m;
+      m << "non-finite track state at t = " << s.t << " s";
+      why = m.str();
+      return false;
+    }
+    return true;
+  }
+
+  CoupledSystem& sys_;
+  StageCoefficients c_;
+  NewtonOptions o_;
+  multibody::Workspace ws_;
+  int nv_ = 0, nt_ = 0, nw_ = 0, iterations_ = 0;
+  BandedLdlt track_lu_, vehicle_lu_;
+  BandedInverse track_z_, vehicle_z_;
+  ConstantOperator track_rows_, vehicle_rows_;
+  std::vector<Wheel> wheel_;
+  bool finite_ = true;
+  bool flexible_ = true;  ///< c_q ≠ 0: contacts see the rail flexibility (Z_t computed)
+  Eigen::VectorXd xt_, bt_, xv_, rv_, dv_;
+  bool have_last_ = false;  ///< r_last_ holds an exact vehicle residual (contact forces excluded) at *_last_
+  Eigen::VectorXd r_last_, q_last_, v_last_, a_last_, dq_, dvel_, da_;
+  Eigen::VectorXd n_, n_new_, dn_, g_, dh_, delta_base_;  ///< per wheelset
+  Eigen::MatrixXd ft_, fv_, f_, jac_;
+  Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
+};
+
+}  // namespace
+
+std::unique_ptr<StageSolver> make_contact_stage_solver(CoupledSystem& system, const StageCoefficients& c,
+                                                       const NewtonOptions& o) {
+  auto s = std::make_unique<ContactStageSolverImpl>(system, c, o);
+  if (!s->prepare()) return nullptr;
+  return s;
+}
+
+}  // namespace railvib::coupled
