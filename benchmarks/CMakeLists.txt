@@ -6,3 +6,5 @@ foreach(src IN LISTS RAILVIB_BENCH_SOURCES)
   target_link_libraries(${name} PRIVATE railvib_core railvib_analysis railvib_warnings)
   add_dependencies(${name} railvib_builtin_plugins)
 endforeach()
+# simulate_bench reads the studies of benchmarks/studies and examples/.
+target_compile_definitions(simulate_bench PRIVATE RAILVIB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
