@@ -1,3 +1,4 @@
 # The plugin SDK: public headers (include/railvib/plugin), the CMake helper
-# (cmake/RailvibPlugin.cmake) and a template plugin that builds out of tree
-# (template-foundation/, built by a test against an installed railvib).
+# (cmake/RailvibPlugin.cmake) and template plugins that build out of tree
+# (template-foundation/, template-integrator/; built by a test against an
+# installed railvib).

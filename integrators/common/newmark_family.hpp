@@ -62,21 +62,7 @@ class NewmarkFamily : public Integrator {
       v->setZero(n);
     solver_.reset();
     odd_.reset();
-    if (state.qdd.size() != n) state.qdd = Eigen::VectorXd::Zero(n);
-    // Consistent initial acceleration: r(q0, q̇0, q̈0, t0) = 0 is a stage with
-    // c_q = c_v = 0, c_a = 1 (r is linear in q̈: one Newton step).
-    try {
-      auto start = make_solver(system, {0.0, 0.0, 1.0});
-      const ImplicitStage s{state.t, &state.q, &state.qd, nullptr};
-      x_.setZero();
-      std::string why;
-      if (start->solve(s, x_, q_stage_, v_stage_, a_stage_, why)) state.qdd = x_;
-      else state.qdd.setZero();
-    } catch (const NumericalError&) {
-      // A singular mass matrix (massless DOFs): start from q̈ = 0, the first
-      // implicit step absorbs the inconsistency.
-      state.qdd.setZero();
-    }
+    consistent_acceleration(system, state, p_.newton);
   }
 
   bool step(DynamicSystem& system, IntegratorState& s, double t_end, std::string& why) override {

@@ -1,10 +1,14 @@
 // An installed railvib is usable from outside: find_package(railvib) gives
 // railvib::core to a research code (examples/link-library), and the plugin
-// SDK builds an out-of-tree plugin (plugins/template-foundation) that the
-// installed program loads from RAILVIB_PLUGIN_PATH.
+// SDK builds out-of-tree plugins (plugins/template-foundation,
+// plugins/template-integrator) that the installed program loads from
+// RAILVIB_PLUGIN_PATH.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cstdlib>
+
+#include <railvib/io/csv.hpp>
 
 #include "support/cli_runner.hpp"
 
@@ -69,4 +73,29 @@ TEST_CASE("An installed railvib builds and runs an outside project and an out-of
   INFO(slurp(log));
   REQUIRE(rc == 0);
   CHECK(fs::exists(tmp.path / "rec" / "receptance.csv"));
+
+  // The template integrator (Bathe's two-sub-step scheme on the SDK's
+  // implicit stages), built outside the tree and run by the installed
+  // program on the power car's passage over the central sleeper. Both it and
+  // Newmark-1/4 are second order at 0.1 ms: their peaks agree to far better
+  // than 0.1 % (the peak is quasi-static loading plus dynamics below
+  // ~200 Hz; Bathe's damping acts on the unresolved modes).
+  const fs::path bathe_build = tmp.path / "bathe";
+  REQUIRE(sh(cmake + " -S " + q(fs::path(RAILVIB_SOURCE_DIR) / "plugins" / "template-integrator") + " -B " +
+                 q(bathe_build) + configure_flags + " && " + cmake + " --build " + q(bathe_build),
+             log) == 0);
+  const std::string bathe_env = "RAILVIB_PLUGIN_PATH=" + q(bathe_build) + " ";
+  const std::string car = q(fs::path(RAILVIB_SOURCE_DIR) / "benchmarks" / "studies" / "power-car.toml");
+  auto peak = [&](const std::string& integrator) {
+    const fs::path dir = tmp.path / ("sim-" + integrator);
+    const int code = sh(bathe_env + installed + " simulate " + car + " -o " + q(dir) + " --no-plot" +
+                            " --set simulation.start_x=38.0 --set simulation.duration=0.2 --set simulation.integrator=" +
+                            integrator, log);
+    INFO(slurp(log));
+    REQUIRE(code == 0);
+    const auto g = railvib::io::read_csv(dir / "ground_forces.csv");
+    const auto& f = g.column("sleeper_80");
+    return *std::max_element(f.begin(), f.end());
+  };
+  CHECK(peak("bathe") == Approx(peak("newmark")).epsilon(1e-3));
 }

@@ -15,6 +15,7 @@
 #include <railvib/core/error.hpp>
 #include <railvib/plugin/dynamic_system.hpp>
 #include <railvib/plugin/implicit_stage.hpp>
+#include <railvib/plugin/integrator.hpp>
 
 namespace railvib {
 
@@ -134,6 +135,20 @@ class NewtonStageSolver final : public StageSolver {
 std::unique_ptr<StageSolver> make_newton_stage_solver(DynamicSystem& system, const StageCoefficients& coefficients,
                                                       const NewtonOptions& options) {
   return std::make_unique<NewtonStageSolver>(system, coefficients, options);
+}
+
+void consistent_acceleration(DynamicSystem& system, IntegratorState& state, const NewtonOptions& options) {
+  const int n = system.size();
+  if (state.qdd.size() != n) state.qdd = Eigen::VectorXd::Zero(n);
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(n), q(n), v(n), a(n);
+  try {
+    auto solver = system.make_stage_solver({0.0, 0.0, 1.0}, options);
+    std::string why;
+    if (solver->solve(ImplicitStage{state.t, &state.q, &state.qd, nullptr}, x, q, v, a, why)) state.qdd = x;
+    else state.qdd.setZero();
+  } catch (const NumericalError&) {
+    state.qdd.setZero();
+  }
 }
 
 }  // namespace railvib

@@ -88,6 +88,14 @@ class StageSolver {
                                                                     const StageCoefficients& coefficients,
                                                                     const NewtonOptions& options);
 
+struct IntegratorState;
+
+/// Sets state.qdd to the acceleration consistent with r(q, q̇, q̈, t) = 0 at
+/// the state's t, q, q̇: the stage with c_q = c_v = 0, c_a = 1 (r is linear
+/// in q̈). Where the mass matrix is singular (massless DOFs) it sets q̈ = 0
+/// instead: the first implicit step then absorbs the inconsistency.
+void consistent_acceleration(DynamicSystem& system, IntegratorState& state, const NewtonOptions& options);
+
 /// Reads `tolerance` (relative, > 0 and < 1e-2) and `max_iterations`
 /// (1..1000) of an implicit integrator's section; InputError naming the key.
 [[nodiscard]] inline NewtonOptions read_newton_options(const Parameters& p, NewtonOptions o = {}) {
