@@ -1,7 +1,8 @@
-// Model/workspace split (DESIGN §2) in the time loop: once an implicit
-// integrator has made its stage solver, a step of the coupled system — the
-// structured solve, the vehicle's evaluation, the contact iterations — and
-// the sampling of ground and contact forces allocate nothing.
+// Model/workspace split (DESIGN §2) in the time loop: once an integrator
+// has made its stage solver (implicit schemes) or its odeint buffers
+// (explicit ones), a step of the coupled system — the structured solve, the
+// vehicle's evaluation, the contact iterations, or acceleration() — and the
+// sampling of ground and contact forces allocate nothing.
 //
 // Every allocation of this test program is counted: operator new, and
 // malloc itself (Eigen's heap goes through malloc; the shared libraries'
@@ -65,9 +66,13 @@ TEST_CASE("Steps of the coupled system allocate nothing", "[coupled][allocation]
   std::ifstream in(file);
   std::stringstream text;
   text << in.rdbuf();
-  for (const char* integrator : {"newmark", "hht", "generalized-alpha"}) {
+  for (const char* integrator : {"newmark", "hht", "generalized-alpha", "rk4", "dopri5"}) {
     INFO(integrator);
-    const Study study = parse_study(text.str(), file, {std::string("simulation.integrator=") + integrator, "simulation.dt=1e-4"});
+    const bool explicit_scheme = std::string(integrator) == "rk4" || std::string(integrator) == "dopri5";
+    const double dt = explicit_scheme ? 1e-6 : 1e-4;  // explicit: below the transition zones' stability limit
+    std::ostringstream step;
+    step << "simulation.dt=" << dt;
+    const Study study = parse_study(text.str(), file, {std::string("simulation.integrator=") + integrator, step.str()});
     const auto& vc = *study.vehicle;
     const auto track = std::make_shared<const track::TrackModel>(*study.track, study.foundation_model);
     vehicle::VehicleModelOptions o;
@@ -84,7 +89,7 @@ TEST_CASE("Steps of the coupled system allocate nothing", "[coupled][allocation]
     for (int w = 0; w < system.wheelsets(); ++w) s.q[system.wheel_dof(w)] += system.surface_height(w, 0.0);
     coupled::solve_static_equilibrium(system, 0.0, s.q);
     const auto stepper = study.plugin_loader().make_integrator(integrator, study.simulation->integrator_parameters);
-    stepper->initialize(system, s, 1e-4);
+    stepper->initialize(system, s, dt);
     std::string why;
     std::vector<double> ground;
     system.ground_forces(s.q, s.qd, ground);

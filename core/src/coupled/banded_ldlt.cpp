@@ -70,6 +70,9 @@ bool BandedLdlt::factorize() {
       u_[static_cast<std::size_t>(i) * p + k - 1] = l_[static_cast<std::size_t>(i + k) * p + k - 1];
   head_ = std::min(p, n_);
   pair_rows();
+#if defined(__x86_64__) && defined(__GNUC__)
+  fma_ = __builtin_cpu_supports("fma");
+#endif
   return true;
 }
 
@@ -79,9 +82,19 @@ bool BandedLdlt::factorize() {
 //   y_{r+1} = (b_{r+1} − L_{r+1,r} b_r) − Σ_{j<r} (L_{r+1,j} − L_{r+1,r} L_{r,j}) y_j,
 // so both rows of a pair depend only on earlier pairs; in each row the
 // newest entry, kept in a register, enters last. The chain is then one
-// multiply and one subtraction per pair instead of per row.
-template <int P>
-void BandedLdlt::sweeps(double* x) const {
+// multiply and one subtraction per pair instead of per row — one fused
+// multiply-add where the processor has it (the portable build does not
+// assume it: solve_fma is compiled for it and chosen at run time).
+namespace {
+template <bool Fma>
+[[gnu::always_inline]] inline double minus_product(double s, double a, double b) {
+  if constexpr (Fma) return __builtin_fma(-a, b, s);
+  else return s - a * b;
+}
+}  // namespace
+
+template <int P, bool Fma>
+[[gnu::always_inline]] inline void BandedLdlt::sweeps(double* x) const {
   const int n = n_, p = P > 0 ? P : p_, h = head_;
   const double *l = l_.data(), *u = u_.data(), *dinv = dinv_.data();
   const double *lf = lf_.data(), *gf = gf_.data(), *lb = lb_.data(), *gb = gb_.data();
@@ -98,11 +111,11 @@ void BandedLdlt::sweeps(double* x) const {
     const double* l1 = lf + static_cast<std::size_t>(r + 1) * p;
     double s0 = x[r], s1 = x[r + 1] - gf[r + 1] * x[r];
     for (int k = p; k >= 2; --k) {
-      s0 -= l0[k - 1] * x[r - k];
-      s1 -= l1[k - 1] * x[r - k];
+      s0 = minus_product<Fma>(s0, l0[k - 1], x[r - k]);
+      s1 = minus_product<Fma>(s1, l1[k - 1], x[r - k]);
     }
-    const double y0 = s0 - l0[0] * newest;
-    newest = s1 - l1[0] * newest;
+    const double y0 = minus_product<Fma>(s0, l0[0], newest);
+    newest = minus_product<Fma>(s1, l1[0], newest);
     x[r] = y0;
     x[r + 1] = newest;
   }
@@ -127,11 +140,11 @@ void BandedLdlt::sweeps(double* x) const {
     const double* u1 = lb + static_cast<std::size_t>(i - 1) * p;
     double s0 = x[i], s1 = x[i - 1] - gb[i - 1] * x[i];
     for (int k = p; k >= 2; --k) {
-      s0 -= u0[k - 1] * x[i + k];
-      s1 -= u1[k - 1] * x[i + k];
+      s0 = minus_product<Fma>(s0, u0[k - 1], x[i + k]);
+      s1 = minus_product<Fma>(s1, u1[k - 1], x[i + k]);
     }
-    const double y0 = s0 - u0[0] * newest;
-    newest = s1 - u1[0] * newest;
+    const double y0 = minus_product<Fma>(s0, u0[0], newest);
+    newest = minus_product<Fma>(s1, u1[0], newest);
     x[i] = y0;
     x[i - 1] = newest;
   }
@@ -172,18 +185,31 @@ void BandedLdlt::pair_rows() {
   }
 }
 
-void BandedLdlt::solve_in_place(double* x) const {
-  switch (p_) {
-    case 1: return sweeps<1>(x);
-    case 2: return sweeps<2>(x);
-    case 3: return sweeps<3>(x);
-    case 4: return sweeps<4>(x);
-    case 5: return sweeps<5>(x);
-    case 6: return sweeps<6>(x);
-    case 7: return sweeps<7>(x);
-    case 8: return sweeps<8>(x);
-    default: return sweeps<0>(x);
+#define RAILVIB_BANDED_SWEEPS(FMA)          \
+  switch (p_) {                              \
+    case 1: return sweeps<1, FMA>(x);        \
+    case 2: return sweeps<2, FMA>(x);        \
+    case 3: return sweeps<3, FMA>(x);        \
+    case 4: return sweeps<4, FMA>(x);        \
+    case 5: return sweeps<5, FMA>(x);        \
+    case 6: return sweeps<6, FMA>(x);        \
+    case 7: return sweeps<7, FMA>(x);        \
+    case 8: return sweeps<8, FMA>(x);        \
+    default: return sweeps<0, FMA>(x);       \
   }
+
+void BandedLdlt::solve_plain(double* x) const { RAILVIB_BANDED_SWEEPS(false) }
+
+#if defined(__x86_64__) && defined(__GNUC__)
+__attribute__((target("fma"))) void BandedLdlt::solve_fma(double* x) const { RAILVIB_BANDED_SWEEPS(true) }
+#else
+void BandedLdlt::solve_fma(double* x) const { RAILVIB_BANDED_SWEEPS(false) }
+#endif
+#undef RAILVIB_BANDED_SWEEPS
+
+void BandedLdlt::solve_in_place(double* x) const {
+  if (fma_) solve_fma(x);
+  else solve_plain(x);
 }
 
 void BandedInverse::compute(const BandedLdlt& f, double epsilon) {

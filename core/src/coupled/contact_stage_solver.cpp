@@ -169,6 +169,8 @@ class ContactStageSolverImpl final : public StageSolver {
     dv_.resize(nv_);
     for (Eigen::VectorXd* z : {&r_last_, &q_last_, &v_last_, &a_last_, &dq_, &dvel_, &da_}) z->setZero(nv_);
     wheel_.resize(static_cast<std::size_t>(nw_));
+    first_.assign(static_cast<std::size_t>(nw_), 0);
+    last_.assign(static_cast<std::size_t>(nw_), nw_ - 1);
     n_.setZero(nw_);
     n_new_.setZero(nw_);
     dn_.setZero(nw_);
@@ -259,7 +261,7 @@ class ContactStageSolverImpl final : public StageSolver {
       for (int w = 0; w < nw_; ++w) {
         const auto& c = wheel_[static_cast<std::size_t>(w)];
         const double z_wheel = qh[sys_.wheel_dof(w)] + c_.c_q * xv_[sys_.wheel_dof(w)];
-        delta_base_[w] = c.z_free - z_wheel + c.surface + fv_.col(w).dot(n_);
+        delta_base_[w] = c.z_free - z_wheel + c.surface + coupled(fv_, w, n_);
       }
       if (!solve_contacts(tol)) {
         std::ostringstream m;
@@ -319,7 +321,7 @@ class ContactStageSolverImpl final : public StageSolver {
   // δ_w at the stage state q, the track part of q from x_t⁰ and the current N.
   double penetration(int w, const Eigen::VectorXd& q) const {
     const auto& c = wheel_[static_cast<std::size_t>(w)];
-    return c.z_free - ft_.col(w).dot(n_) - q[sys_.wheel_dof(w)] + c.surface;
+    return c.z_free - coupled(ft_, w, n_) - q[sys_.wheel_dof(w)] + c.surface;
   }
 
   void vehicle_state(const ImplicitStage& s, const Eigen::VectorXd& xv, Eigen::VectorXd& q, Eigen::VectorXd& v,
@@ -353,6 +355,7 @@ class ContactStageSolverImpl final : public StageSolver {
   void flexibility() {
     if (!flexible_) {
       f_ = fv_;
+      coupling_range();
       return;
     }
     const int wz = track_z_.width();
@@ -376,6 +379,28 @@ class ContactStageSolverImpl final : public StageSolver {
       }
     }
     f_ = ft_ + fv_;
+    coupling_range();
+  }
+
+  // The wheelsets j with F(j, w) ≠ 0 lie in first_[w] … last_[w]: a wheel
+  // feels only those of its own vehicle and of the rail within the band of Z.
+  void coupling_range() {
+    for (int w = 0; w < nw_; ++w) {
+      int lo = w, hi = w;
+      for (int j = 0; j < nw_; ++j)
+        if (ft_(j, w) != 0.0 || fv_(j, w) != 0.0) {
+          lo = std::min(lo, j);
+          hi = std::max(hi, j);
+        }
+      first_[static_cast<std::size_t>(w)] = lo;
+      last_[static_cast<std::size_t>(w)] = hi;
+    }
+  }
+
+  // (F N)_w for one of the symmetric nw × nw matrices, over the coupled wheels.
+  double coupled(const Eigen::MatrixXd& f, int w, const Eigen::VectorXd& n) const {
+    const int lo = first_[static_cast<std::size_t>(w)], len = last_[static_cast<std::size_t>(w)] - lo + 1;
+    return f.col(w).segment(lo, len).dot(n.segment(lo, len));
   }
 
   // N = H(δ_base − F N) for n_new_, from n_. Newton on the diagonal of
@@ -389,7 +414,7 @@ class ContactStageSolverImpl final : public StageSolver {
     for (int it = 0; it < 60; ++it) {
       double worst = 0;
       for (int w = 0; w < nw_; ++w) {
-        const double delta = delta_base_[w] - f_.col(w).dot(n_new_);  // F symmetric
+        const double delta = delta_base_[w] - coupled(f_, w, n_new_);
         double h = 0, dh = 0;
         if (delta > 0) {
           const double r = std::sqrt(delta);
@@ -448,16 +473,16 @@ class ContactStageSolverImpl final : public StageSolver {
         dmax = std::max(dmax, d[static_cast<std::size_t>(used)]);
         ++used;
       }
-      // z[a][j] = Z(d_a, j) for |j − d_a| ≤ wz.
+      // z[m][j] = Z(d_m, j) for |j − d_m| ≤ wz.
       const int lo = std::max(0, dmax - wz), hi = std::min(nt_ - 1, dmin + wz);
       if (used == 4 && lo <= hi) {
         for (int j = lo; j <= hi; ++j) xt_[j] -= f[0] * z[0][j] + f[1] * z[1][j] + f[2] * z[2][j] + f[3] * z[3][j];
       } else if (lo <= hi) {
-        for (int a = 0; a < used; ++a)
-          for (int j = lo; j <= hi; ++j) xt_[j] -= f[static_cast<std::size_t>(a)] * z[static_cast<std::size_t>(a)][j];
+        for (int m = 0; m < used; ++m)
+          for (int j = lo; j <= hi; ++j) xt_[j] -= f[static_cast<std::size_t>(m)] * z[static_cast<std::size_t>(m)][j];
       }
-      for (int a = 0; a < used; ++a) {  // the fringes outside the common range
-        const auto aa = static_cast<std::size_t>(a);
+      for (int m = 0; m < used; ++m) {  // the fringes outside the common range
+        const auto aa = static_cast<std::size_t>(m);
         const int first = std::max(0, d[aa] - wz), last = std::min(nt_ - 1, d[aa] + wz);
         if (lo > hi) {  // no common range (a band narrower than the element)
           for (int j = first; j <= last; ++j) xt_[j] -= f[aa] * z[aa][j];
@@ -505,6 +530,7 @@ class ContactStageSolverImpl final : public StageSolver {
   BandedInverse track_z_, vehicle_z_;
   ConstantOperator track_rows_, vehicle_rows_;
   std::vector<Wheel> wheel_;
+  std::vector<int> first_, last_;  ///< per wheelset, the range of the wheelsets it is coupled to
   bool finite_ = true;
   bool flexible_ = true;  ///< c_q ≠ 0: contacts see the rail flexibility (Z_t computed)
   Eigen::VectorXd xt_, bt_, xv_, rv_, dv_;

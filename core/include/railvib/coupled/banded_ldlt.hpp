@@ -45,9 +45,12 @@ class BandedLdlt {
   void solve_in_place(double* x) const;
 
  private:
-  template <int P>
+  template <int P, bool Fma>
   void sweeps(double* x) const;
+  void solve_plain(double* x) const;
+  void solve_fma(double* x) const;
   bool factorize();
+  bool fma_ = false;  ///< the processor has fused multiply-add (x86-64: chosen at run time)
   void pair_rows();
   int n_ = 0, p_ = 0, head_ = 0;
   std::vector<double> l_;  ///< row i: L(i, i − k) at [i p + k − 1], k = 1..p (forward sweep)
