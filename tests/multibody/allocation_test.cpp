@@ -6,40 +6,11 @@
 // the output buffers keep their addresses.
 #include <catch2/catch.hpp>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
-
 #include <Eigen/Dense>
 
 #include <railvib/multibody/dynamics.hpp>
 
-namespace {
-std::atomic<long> g_allocations{0};
-}
-
-// GCC, once it inlines these into std::allocator, flags malloc/free behind
-// new/delete as mismatched; here the pairing is exactly what is intended.
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-void* operator new(std::size_t n) {
-  ++g_allocations;
-  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t n) { return operator new(n); }
-void* operator new(std::size_t n, const std::nothrow_t&) noexcept {
-  ++g_allocations;
-  return std::malloc(n == 0 ? 1 : n);
-}
-void* operator new[](std::size_t n, const std::nothrow_t& t) noexcept { return operator new(n, t); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-void operator delete(void* p, const std::nothrow_t&) noexcept { std::free(p); }
-void operator delete[](void* p, const std::nothrow_t&) noexcept { std::free(p); }
-#pragma GCC diagnostic pop
+#include "support/allocation_counter.hpp"
 
 using namespace railvib::multibody;
 
@@ -72,15 +43,15 @@ TEST_CASE("evaluate and update_kinematics allocate nothing") {
   const double* M = ws.M.valuePtr();
   const double* h = ws.h.data();
 
-  const long before = g_allocations.load();
+  const long before = railvib::testing::allocations.load();
   for (int i = 0; i < 100; ++i) {
     evaluate(model, ws, q, qd, 1e-3 * i);
     update_kinematics(model, ws, q, qd, 1e-3 * i);
   }
-  CHECK(g_allocations.load() - before == 0);
+  CHECK(railvib::testing::allocations.load() - before == 0);
   {
     const std::vector<int> control(3);  // the counter does see allocations
-    CHECK(g_allocations.load() - before == 1);
+    CHECK(railvib::testing::allocations.load() - before == 1);
   }
   CHECK(ws.M.valuePtr() == M);
   CHECK(ws.h.data() == h);
