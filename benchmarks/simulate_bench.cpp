@@ -14,6 +14,11 @@
 // of a process that runs that case alone (each case runs in a child
 // process). Medians of `repeats` runs.
 //
+// And the track solve it rests on: the banded LDLᵀ of railvib/coupled/
+// banded_ldlt.hpp against Eigen's SimplicialLDLT (natural and AMD orderings)
+// on the Newmark iteration matrix of both tracks (µs per solve, thread CPU,
+// best of 7 batches).
+//
 //   simulate_bench [repeats = 5] [--no-scaling]
 //
 // Run from anywhere: study paths come from RAILVIB_SOURCE_DIR, compiled in.
@@ -33,6 +38,9 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/SparseCholesky>
+
+#include <railvib/coupled/banded_ldlt.hpp>
 #include <railvib/coupled/simulation.hpp>
 #include <railvib/irregularity/irregularity_config.hpp>
 #include <railvib/vehicle/rigid_track.hpp>
@@ -195,6 +203,36 @@ void print(const Case& c, const Figures& f) {
   std::fflush(stdout);
 }
 
+template <class F>
+double best_us(F&& f, int per_batch) {
+  double best = 1e300;
+  for (int b = 0; b < 7; ++b) {
+    const double c0 = thread_cpu_s();
+    for (int i = 0; i < per_batch; ++i) f();
+    best = std::min(best, 1e6 * (thread_cpu_s() - c0) / per_batch);
+  }
+  return best;
+}
+
+// µs per solve of S = M + ½h C + ¼h² K (h = 0.1 ms) of the case's track.
+void solve_figures(const Case& c) {
+  const railvib::Study study = load(c);
+  const railvib::track::TrackModel track(*study.track, study.foundation_model);
+  const double h = 1e-4;
+  const Eigen::SparseMatrix<double> s = track.M() + (0.5 * h) * track.C() + (0.25 * h * h) * track.K();
+  const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(s.rows(), -1.0, 1.0);
+  Eigen::VectorXd x(s.rows());
+  railvib::coupled::BandedLdlt banded;
+  banded.compute(s);
+  const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::NaturalOrdering<int>> natural(s);
+  const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> amd(s);
+  const double t_banded = best_us([&] { x = b; banded.solve_in_place(x.data()); }, 2000);
+  const double t_natural = best_us([&] { x = natural.solve(b); }, 2000);
+  const double t_amd = best_us([&] { x = amd.solve(b); }, 2000);
+  std::printf("%-32s %6ld %9d %12.2f %14.2f %10.2f\n", c.name.c_str(), static_cast<long>(s.rows()), banded.bandwidth(),
+              t_banded, t_natural, t_amd);
+}
+
 // The Thalys C study with another composition in place of the preset.
 std::string with_composition(const std::string& c_study, const std::string& composition_file) {
   std::string text = c_study;
@@ -221,9 +259,6 @@ int main(int argc, char** argv) {
   if (getloadavg(load, 3) < 0) load[0] = load[1] = load[2] = -1;
   std::printf("# simulate_bench: median of %d runs; load average %.2f %.2f %.2f at start\n", repeats, load[0], load[1],
               load[2]);
-  std::printf("# step: the step loop alone (output sampling included); run: the whole simulate(); peak: the case's process\n");
-  std::printf("%-32s %8s %9s %6s %8s %11s %12s %9s %9s %10s %8s\n", "case", "sleepers", "wheelsets", "dofs", "steps",
-              "step_cpu_us", "step_wall_us", "steps/s", "run_cpu_s", "run_wall_s", "peak_MiB");
 
   std::vector<Case> cases;
   cases.push_back({"power car (power-car.toml)", slurp(studies + "power-car.toml"), studies + "power-car.toml", {}});
@@ -238,6 +273,13 @@ int main(int argc, char** argv) {
         cases.push_back({"scaling: C track, " + vname, text, c_file,
                          {"simulation.dt=1e-4", "track.sleepers=" + std::to_string(n)}});
   }
+  std::printf("# track solve, us per solve (thread CPU, best of 7 batches)\n");
+  std::printf("%-32s %6s %9s %12s %14s %10s\n", "track of", "dofs", "bandwidth", "banded_ldlt", "eigen_natural",
+              "eigen_amd");
+  for (std::size_t i = 0; i < 2; ++i) solve_figures(cases[i]);
+  std::printf("# step: the step loop alone (output sampling included); run: the whole simulate(); peak: the case's process\n");
+  std::printf("%-32s %8s %9s %6s %8s %11s %12s %9s %9s %10s %8s\n", "case", "sleepers", "wheelsets", "dofs", "steps",
+              "step_cpu_us", "step_wall_us", "steps/s", "run_cpu_s", "run_wall_s", "peak_MiB");
   int failures = 0;
   for (const auto& c : cases) {
     Figures f;
