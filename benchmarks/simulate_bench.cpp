@@ -14,6 +14,9 @@
 // of a process that runs that case alone (each case runs in a child
 // process). Medians of `repeats` runs.
 //
+// Also the regression figure of the rewrite: the power car's peak ground
+// force under the central sleeper against the value main gave before it
+// (b9eb61c, the assembled KLU Newton engine).
 // And the track solve it rests on: the banded LDLᵀ of railvib/coupled/
 // banded_ldlt.hpp against Eigen's SimplicialLDLT (natural and AMD orderings)
 // on the Newmark iteration matrix of both tracks (µs per solve, thread CPU,
@@ -255,10 +258,10 @@ int main(int argc, char** argv) {
   const std::string studies = kSource + "/benchmarks/studies/";
   const std::string c_file = kSource + "/examples/thalys-mevergnies/C.toml";
   const std::string c_text = slurp(c_file);
-  double load[3] = {0, 0, 0};
-  if (getloadavg(load, 3) < 0) load[0] = load[1] = load[2] = -1;
-  std::printf("# simulate_bench: median of %d runs; load average %.2f %.2f %.2f at start\n", repeats, load[0], load[1],
-              load[2]);
+  double loadavg[3] = {0, 0, 0};
+  if (getloadavg(loadavg, 3) < 0) loadavg[0] = loadavg[1] = loadavg[2] = -1;
+  std::printf("# simulate_bench: median of %d runs; load average %.2f %.2f %.2f at start\n", repeats, loadavg[0], loadavg[1],
+              loadavg[2]);
 
   std::vector<Case> cases;
   cases.push_back({"power car (power-car.toml)", slurp(studies + "power-car.toml"), studies + "power-car.toml", {}});
@@ -289,6 +292,16 @@ int main(int argc, char** argv) {
       ++failures;
     }
   }
-  if (getloadavg(load, 3) >= 0) std::printf("# load average %.2f %.2f %.2f at end\n", load[0], load[1], load[2]);
+  {
+    // b9eb61c: `railvib simulate benchmarks/studies/power-car.toml`, column
+    // sleeper_80 of ground_forces.csv, its largest value (t = 0.329 s).
+    constexpr double before_n = 34316.797112342756;
+    const auto r = railvib::coupled::simulate(load(cases.front()));
+    double peak = 0;
+    for (const auto& g : r.ground_force_n) peak = std::max(peak, g[80]);
+    std::printf("# power car, peak ground force under sleeper 80: %.17g N (b9eb61c: %.17g N, relative difference %.1e)\n",
+                peak, before_n, (peak - before_n) / before_n);
+  }
+  if (getloadavg(loadavg, 3) >= 0) std::printf("# load average %.2f %.2f %.2f at end\n", loadavg[0], loadavg[1], loadavg[2]);
   return failures == 0 ? 0 : 1;
 }
