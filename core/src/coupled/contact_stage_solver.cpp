@@ -61,6 +61,9 @@ class ConstantOperator {
     for (int o = -n_; o <= n_; ++o)
       if (used[static_cast<std::size_t>(o + n_)]) offset_.push_back(o);
     diagonal_ = static_cast<double>(pattern.nonZeros()) >= 0.5 * static_cast<double>(offset_.size()) * n_;
+#if defined(__x86_64__) && defined(__GNUC__)
+    avx2_ = __builtin_cpu_supports("avx2");
+#endif
     if (diagonal_) {
       start_.clear();
       col_.clear();
@@ -111,6 +114,17 @@ class ConstantOperator {
       }
       return;
     }
+    if (avx2_) diagonals_avx2(f, q, v, a, y);
+    else diagonals(f, q, v, a, y);
+  }
+
+ private:
+  // The DIA loops run across the rows: the compiler vectorises them, four
+  // wide where the processor has AVX2 (chosen at run time; the same
+  // arithmetic, the same results).
+  [[gnu::always_inline]] inline void diagonal_loops(const double* __restrict f, const double* __restrict q,
+                                                    const double* __restrict v, const double* __restrict a,
+                                                    double* __restrict y) const {
     for (int i = 0; i < n_; ++i) y[i] = f != nullptr ? f[i] : 0.0;
     for (std::size_t d = 0; d < offset_.size(); ++d) {
       const int o = offset_[d], lo = std::max(0, -o), hi = std::min(n_, n_ - o);
@@ -123,10 +137,23 @@ class ConstantOperator {
       }
     }
   }
+  void diagonals(const double* f, const double* q, const double* v, const double* a, double* y) const {
+    diagonal_loops(f, q, v, a, y);
+  }
+#if defined(__x86_64__) && defined(__GNUC__)
+  __attribute__((target("avx2"))) void diagonals_avx2(const double* f, const double* q, const double* v, const double* a,
+                                                      double* y) const {
+    diagonal_loops(f, q, v, a, y);
+  }
+#else
+  void diagonals_avx2(const double* f, const double* q, const double* v, const double* a, double* y) const {
+    diagonal_loops(f, q, v, a, y);
+  }
+#endif
 
- private:
   int n_ = 0;
   bool diagonal_ = true;
+  bool avx2_ = false;
   std::vector<int> offset_;       ///< DIA: j − i of each stored diagonal (entry (i, i + o) at [d n + i])
   std::vector<int> start_, col_;  ///< CSR
   std::vector<double> m_, c_, k_;
