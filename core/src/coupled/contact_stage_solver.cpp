@@ -41,11 +41,12 @@ namespace {
 // sixteenth of the unit round-off of the entries kept).
 constexpr double kInverseCutoff = 0x1p-56;
 
-// y = f − (M a + C v + K q) for constant sparse M, C, K. Stored by
-// diagonals (DIA) when the diagonals holding entries are at least half full
-// — streaming loops that the compiler vectorises: the rigid-subgrade track —
-// else by rows (CSR, one index list for the three): the CLM track, whose
-// foundation coupling sits on a far, nearly empty diagonal.
+// y = f − (M a + C v + K q) for constant sparse M, C, K: the diagonals at
+// least half full stored densely (streaming loops across the rows, which
+// the compiler vectorises), the entries of the sparser ones by rows (CSR,
+// one index list for the three matrices). For the track: the rail, pad and
+// ballast terms near the diagonal, and the far, nearly empty diagonals of
+// the element ends and of the CLM's foundation coupling.
 class ConstantOperator {
  public:
   void build(const Eigen::SparseMatrix<double>& M, const Eigen::SparseMatrix<double>& C,
@@ -53,75 +54,72 @@ class ConstantOperator {
     n_ = static_cast<int>(M.rows());
     Eigen::SparseMatrix<double, Eigen::RowMajor> pattern = (M.cwiseAbs() + C.cwiseAbs() + K.cwiseAbs()).eval();
     pattern.makeCompressed();
-    std::vector<char> used(static_cast<std::size_t>(2 * n_ + 1), 0);
+    std::vector<int> count(static_cast<std::size_t>(2 * n_ + 1), 0);
     for (int i = 0; i < n_; ++i)
       for (int e = pattern.outerIndexPtr()[i]; e < pattern.outerIndexPtr()[i + 1]; ++e)
-        used[static_cast<std::size_t>(pattern.innerIndexPtr()[e] - i + n_)] = 1;
+        ++count[static_cast<std::size_t>(pattern.innerIndexPtr()[e] - i + n_)];
     offset_.clear();
-    for (int o = -n_; o <= n_; ++o)
-      if (used[static_cast<std::size_t>(o + n_)]) offset_.push_back(o);
-    diagonal_ = static_cast<double>(pattern.nonZeros()) >= 0.5 * static_cast<double>(offset_.size()) * n_;
-#if defined(__x86_64__) && defined(__GNUC__)
-    avx2_ = __builtin_cpu_supports("avx2");
-#endif
-    if (diagonal_) {
-      start_.clear();
-      col_.clear();
-    } else {
-      start_.assign(pattern.outerIndexPtr(), pattern.outerIndexPtr() + n_ + 1);
-      col_.assign(pattern.innerIndexPtr(), pattern.innerIndexPtr() + pattern.nonZeros());
-    }
-    const std::size_t size = diagonal_ ? offset_.size() * static_cast<std::size_t>(n_) : col_.size();
-    m_.assign(size, 0.0);
-    c_.assign(size, 0.0);
-    k_.assign(size, 0.0);
     std::vector<int> slot(static_cast<std::size_t>(2 * n_ + 1), -1);
-    for (std::size_t d = 0; d < offset_.size(); ++d) slot[static_cast<std::size_t>(offset_[d] + n_)] = static_cast<int>(d);
-    auto fill = [&](const Eigen::SparseMatrix<double>& a, std::vector<double>& out) {
+    for (int o = -n_; o <= n_; ++o)
+      if (2 * count[static_cast<std::size_t>(o + n_)] >= n_ - std::abs(o) && count[static_cast<std::size_t>(o + n_)] > 0) {
+        slot[static_cast<std::size_t>(o + n_)] = static_cast<int>(offset_.size());
+        offset_.push_back(o);
+      }
+    start_.assign(static_cast<std::size_t>(n_) + 1, 0);
+    col_.clear();
+    for (int i = 0; i < n_; ++i) {
+      for (int e = pattern.outerIndexPtr()[i]; e < pattern.outerIndexPtr()[i + 1]; ++e) {
+        const int j = pattern.innerIndexPtr()[e];
+        if (slot[static_cast<std::size_t>(j - i + n_)] < 0) col_.push_back(j);
+      }
+      start_[static_cast<std::size_t>(i) + 1] = static_cast<int>(col_.size());
+    }
+    const std::size_t dense = offset_.size() * static_cast<std::size_t>(n_);
+    for (auto* v : {&m_, &c_, &k_}) v->assign(dense, 0.0);
+    for (auto* v : {&ms_, &cs_, &ks_}) v->assign(col_.size(), 0.0);
+    auto fill = [&](const Eigen::SparseMatrix<double>& a, std::vector<double>& diagonal, std::vector<double>& rows) {
       for (int j = 0; j < a.outerSize(); ++j)
         for (Eigen::SparseMatrix<double>::InnerIterator it(a, j); it; ++it) {
-          const int i = static_cast<int>(it.row());
-          std::size_t at = 0;
-          if (diagonal_) {
-            at = static_cast<std::size_t>(slot[static_cast<std::size_t>(j - i + n_)]) * n_ + i;
+          const int i = static_cast<int>(it.row()), d = slot[static_cast<std::size_t>(j - i + n_)];
+          if (d >= 0) {
+            diagonal[static_cast<std::size_t>(d) * n_ + i] += it.value();
           } else {
             const int* b = col_.data() + start_[static_cast<std::size_t>(i)];
             const int* e = col_.data() + start_[static_cast<std::size_t>(i) + 1];
-            at = static_cast<std::size_t>(std::lower_bound(b, e, j) - col_.data());
+            rows[static_cast<std::size_t>(std::lower_bound(b, e, j) - col_.data())] += it.value();
           }
-          out[at] += it.value();
         }
     };
-    fill(M, m_);
-    fill(C, c_);
-    fill(K, k_);
+    fill(M, m_, ms_);
+    fill(C, c_, cs_);
+    fill(K, k_, ks_);
+#if defined(__x86_64__) && defined(__GNUC__)
+    avx2_ = __builtin_cpu_supports("avx2");
+#endif
   }
 
   /// y = f − (M a + C v + K q); f and a may be null (zero).
   void residual(const double* __restrict f, const double* __restrict q, const double* __restrict v,
                 const double* __restrict a, double* __restrict y) const {
-    if (!diagonal_) {
-      for (int i = 0; i < n_; ++i) {
-        double s = 0;
-        const int b = start_[static_cast<std::size_t>(i)], e = start_[static_cast<std::size_t>(i) + 1];
-        for (int x = b; x < e; ++x) {
-          const auto j = static_cast<std::size_t>(col_[static_cast<std::size_t>(x)]);
-          s += c_[static_cast<std::size_t>(x)] * v[j] + k_[static_cast<std::size_t>(x)] * q[j];
-        }
-        if (a != nullptr)
-          for (int x = b; x < e; ++x) s += m_[static_cast<std::size_t>(x)] * a[col_[static_cast<std::size_t>(x)]];
-        y[i] = (f != nullptr ? f[i] : 0.0) - s;
-      }
-      return;
-    }
     if (avx2_) diagonals_avx2(f, q, v, a, y);
     else diagonals(f, q, v, a, y);
+    if (col_.empty()) return;
+    for (int i = 0; i < n_; ++i) {
+      const int b = start_[static_cast<std::size_t>(i)], e = start_[static_cast<std::size_t>(i) + 1];
+      double s = 0;
+      for (int x = b; x < e; ++x) {
+        const auto j = static_cast<std::size_t>(col_[static_cast<std::size_t>(x)]);
+        s += cs_[static_cast<std::size_t>(x)] * v[j] + ks_[static_cast<std::size_t>(x)] * q[j];
+      }
+      if (a != nullptr)
+        for (int x = b; x < e; ++x) s += ms_[static_cast<std::size_t>(x)] * a[col_[static_cast<std::size_t>(x)]];
+      y[i] -= s;
+    }
   }
 
  private:
-  // The DIA loops run across the rows: the compiler vectorises them, four
-  // wide where the processor has AVX2 (chosen at run time; the same
-  // arithmetic, the same results).
+  // The dense diagonals, four wide where the processor has AVX2 (chosen at
+  // run time; the same arithmetic, the same results).
   [[gnu::always_inline]] inline void diagonal_loops(const double* __restrict f, const double* __restrict q,
                                                     const double* __restrict v, const double* __restrict a,
                                                     double* __restrict y) const {
@@ -152,11 +150,11 @@ class ConstantOperator {
 #endif
 
   int n_ = 0;
-  bool diagonal_ = true;
   bool avx2_ = false;
-  std::vector<int> offset_;       ///< DIA: j − i of each stored diagonal (entry (i, i + o) at [d n + i])
-  std::vector<int> start_, col_;  ///< CSR
+  std::vector<int> offset_;       ///< j − i of each dense diagonal (entry (i, i + o) at [d n + i] of m_, c_, k_)
   std::vector<double> m_, c_, k_;
+  std::vector<int> start_, col_;  ///< the other entries, by rows
+  std::vector<double> ms_, cs_, ks_;
 };
 
 class ContactStageSolverImpl final : public StageSolver {
