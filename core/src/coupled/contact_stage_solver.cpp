@@ -209,6 +209,7 @@ class ContactStageSolverImpl final : public StageSolver {
     lu_ = Eigen::PartialPivLU<Eigen::MatrixXd>(nw_);
     for (int w = 0; w < nw_; ++w)
       for (int j = 0; j < nw_; ++j) fv_(w, j) = c_.c_q * vehicle_z_(sys_.wheel_dof(w), sys_.wheel_dof(j));
+    vehicle_coupling_range();
     return true;
   }
 
@@ -333,6 +334,7 @@ class ContactStageSolverImpl final : public StageSolver {
     std::array<double, 4> phi{};
     double z_free = 0;          ///< rail height without contact forces [m]
     double surface = 0;         ///< irregularity (and defects) under the wheel [m]
+    int dof_min = 0, dof_max = 0;  ///< smallest and largest of the element's DOFs
   };
 
   static bool increments_at_round_off(double step, double previous) {
@@ -368,6 +370,13 @@ class ContactStageSolverImpl final : public StageSolver {
       c.surface = sys_.surface_height(w, t);
       c.z_free = 0;
       if (p.element < 0) continue;
+      c.dof_min = nt_;
+      c.dof_max = -1;
+      for (int d : p.dof)
+        if (d >= 0) {
+          c.dof_min = std::min(c.dof_min, d);
+          c.dof_max = std::max(c.dof_max, d);
+        }
       for (int i = 0; i < 4; ++i)
         if (p.dof[static_cast<std::size_t>(i)] >= 0) {
           const int d = p.dof[static_cast<std::size_t>(i)];
@@ -378,47 +387,60 @@ class ContactStageSolverImpl final : public StageSolver {
 
   // F_t = c_q Φ Z_t Φᵀ between the wheels on the flexible rail, and F = F_t + F_v.
   void flexibility() {
+    first_ = vehicle_first_;
+    last_ = vehicle_last_;
     if (!flexible_) {
       f_ = fv_;
-      coupling_range();
       return;
     }
     const int wz = track_z_.width();
     for (int w = 0; w < nw_; ++w) {
       const auto& a = wheel_[static_cast<std::size_t>(w)];
+      for (int j = w + 1; j < nw_; ++j) ft_(w, j) = ft_(j, w) = 0.0;
+      ft_(w, w) = 0.0;
+      if (a.element < 0) continue;
       for (int j = w; j < nw_; ++j) {
         const auto& b = wheel_[static_cast<std::size_t>(j)];
+        // Wheels further apart than the band of Z_t do not feel each other
+        // through the rail (DOFs grow along the track with the elements).
+        if (b.element < 0 || b.dof_min - a.dof_max > wz || a.dof_min - b.dof_max > wz) continue;
         double f = 0;
-        if (a.element >= 0 && b.element >= 0) {
-          for (int i = 0; i < 4; ++i) {
-            const int di = a.dof[static_cast<std::size_t>(i)];
-            if (di < 0) continue;
-            for (int k = 0; k < 4; ++k) {
-              const int dk = b.dof[static_cast<std::size_t>(k)];
-              if (dk < 0 || std::abs(dk - di) > wz) continue;
-              f += a.phi[static_cast<std::size_t>(i)] * track_z_(di, dk) * b.phi[static_cast<std::size_t>(k)];
-            }
+        for (int i = 0; i < 4; ++i) {
+          const int di = a.dof[static_cast<std::size_t>(i)];
+          if (di < 0) continue;
+          for (int k = 0; k < 4; ++k) {
+            const int dk = b.dof[static_cast<std::size_t>(k)];
+            if (dk < 0 || std::abs(dk - di) > wz) continue;
+            f += a.phi[static_cast<std::size_t>(i)] * track_z_(di, dk) * b.phi[static_cast<std::size_t>(k)];
           }
         }
+        if (f == 0.0) continue;
         ft_(w, j) = ft_(j, w) = c_.c_q * f;
+        const auto uw = static_cast<std::size_t>(w), uj = static_cast<std::size_t>(j);
+        first_[uw] = std::min(first_[uw], j);
+        last_[uw] = std::max(last_[uw], j);
+        first_[uj] = std::min(first_[uj], w);
+        last_[uj] = std::max(last_[uj], w);
       }
     }
     f_ = ft_ + fv_;
-    coupling_range();
   }
 
   // The wheelsets j with F(j, w) ≠ 0 lie in first_[w] … last_[w]: a wheel
-  // feels only those of its own vehicle and of the rail within the band of Z.
-  void coupling_range() {
+  // feels only those of its own vehicle (vehicle_first_ … vehicle_last_,
+  // constant) and of the rail within the band of Z_t (added per stage).
+  void vehicle_coupling_range() {
+    vehicle_first_.assign(static_cast<std::size_t>(nw_), 0);
+    vehicle_last_.assign(static_cast<std::size_t>(nw_), 0);
     for (int w = 0; w < nw_; ++w) {
       int lo = w, hi = w;
       for (int j = 0; j < nw_; ++j)
-        if (ft_(j, w) != 0.0 || fv_(j, w) != 0.0) {
+        if (fv_(j, w) != 0.0) {
           lo = std::min(lo, j);
           hi = std::max(hi, j);
         }
-      first_[static_cast<std::size_t>(w)] = lo;
-      last_[static_cast<std::size_t>(w)] = hi;
+      vehicle_first_[static_cast<std::size_t>(w)] = lo;
+      vehicle_last_[static_cast<std::size_t>(w)] = hi;
     }
   }
 
@@ -556,6 +578,7 @@ class ContactStageSolverImpl final : public StageSolver {
   ConstantOperator track_rows_, vehicle_rows_;
   std::vector<Wheel> wheel_;
   std::vector<int> first_, last_;  ///< per wheelset, the range of the wheelsets it is coupled to
+  std::vector<int> vehicle_first_, vehicle_last_;  ///< the same through the vehicle alone
   bool finite_ = true;
   bool flexible_ = true;  ///< c_q ≠ 0: contacts see the rail flexibility (Z_t computed)
   Eigen::VectorXd xt_, bt_, xv_, rv_, dv_;
