@@ -73,7 +73,8 @@ class StageSolver {
   /// Solves the stage for x (on entry: the initial guess). On success returns
   /// true and leaves in q, v, a the stage's q̂ + c_q x, v̂ + c_v x, â + c_a x.
   /// On failure returns false with the reason (time, worst DOF) in `why`.
-  /// Allocates nothing once the solver is made (vectors of size()).
+  /// Vectors of size(). A structured solver allocates nothing per stage; the
+  /// assembled one only when it rebuilds its iteration matrix.
   virtual bool solve(const ImplicitStage& stage, Eigen::VectorXd& x, Eigen::VectorXd& q, Eigen::VectorXd& v,
                      Eigen::VectorXd& a, std::string& why) = 0;
 
