@@ -46,6 +46,7 @@
 #include <railvib/coupled/banded_ldlt.hpp>
 #include <railvib/coupled/simulation.hpp>
 #include <railvib/irregularity/irregularity_config.hpp>
+#include <railvib/study/study.hpp>
 #include <railvib/vehicle/rigid_track.hpp>
 
 namespace {
@@ -98,29 +99,25 @@ struct LoopTime {
 
 LoopTime time_loop(const railvib::Study& study) {
   using namespace railvib;
-  const auto& sc = *study.simulation;
-  const auto& vc = *study.vehicle;
-  const auto track = std::make_shared<const track::TrackModel>(*study.track, study.foundation_model);
-  vehicle::VehicleModelOptions opt;
-  opt.speed_m_s = vc.speed_m_s;
-  const auto vehicle = std::make_shared<const vehicle::VehicleModel>(build_vehicle_model(vc.composition, vc.model, opt));
-  opt.rigid_rail_hertz_n_m1_5 = vc.hertz_constant_n_m1_5;
-  const vehicle::VehicleModel rigid = build_vehicle_model(vc.composition, vc.model, opt);
-  const double length = vehicle->wheelsets.front().x_m - vehicle->wheelsets.back().x_m;
-  const double start = sc.start_x_m.value_or(track->flexible_begin_x() - 10.0);
-  const double duration = sc.duration_s.value_or((track->flexible_end_x() + 10.0 - (start - length)) / vc.speed_m_s);
-  irregularity::RailProfile profile;
+  const auto& sc = study.require_simulation();
+  const auto& vc = study.require_vehicle();
+  coupled::Problem problem;
+  problem.track = std::make_shared<const track::TrackModel>(study.require_track(), study.require_foundation());
+  problem.vehicle = std::make_shared<const vehicle::VehicleModel>(
+      build_vehicle_model(vc.composition, vc.model, {.speed_m_s = vc.speed_m_s}));
+  problem.hertz_constant_n_m1_5 = vc.hertz_constant_n_m1_5;
+  const coupled::Passage pass = coupled::passage(problem, sc.options);
   if (study.irregularity)
-    profile = irregularity::make_rail_profile(*study.irregularity, start - length - 1.0, start + vc.speed_m_s * duration + 1.0);
-  coupled::CoupledSystem system(vehicle, track, std::move(profile), vc.hertz_constant_n_m1_5, vc.speed_m_s, start);
+    problem.profile = irregularity::make_rail_profile(*study.irregularity, pass.x_begin_m - 1.0, pass.x_end_m + 1.0);
+  coupled::CoupledSystem system(problem.vehicle, problem.track, problem.profile, problem.hertz_constant_n_m1_5,
+                                problem.speed_m_s(), pass.start_x_m);
   const auto integrator = study.plugin_loader().make_integrator(sc.integrator, sc.integrator_parameters);
-  IntegratorState s{0.0, Eigen::VectorXd::Zero(system.size()), Eigen::VectorXd::Zero(system.size()),
-                    Eigen::VectorXd::Zero(system.size())};
-  s.q.head(system.vehicle_dofs()) = vehicle::static_equilibrium(rigid).q;
-  for (int w = 0; w < system.wheelsets(); ++w) s.q[system.wheel_dof(w)] += system.surface_height(w, 0.0);
-  coupled::solve_static_equilibrium(system, 0.0, s.q);
-  integrator->initialize(system, s, sc.dt_s);
-  const auto samples = static_cast<long>(std::floor(duration / sc.output_dt_s + 1e-9));
+  coupled::StaticStart start = coupled::start_at_static_equilibrium(problem, system);
+  IntegratorState& s = start.state;
+  const double output_dt_s = sc.options.output_dt_s;
+  const double dt_s = sc.options.dt_s;
+  integrator->initialize(system, s, dt_s);
+  const auto samples = static_cast<long>(pass.samples) - 1;
   std::vector<double> gf, cf(static_cast<std::size_t>(system.wheelsets()));
   std::vector<double> sink;
   sink.reserve(static_cast<std::size_t>(samples + 1));
@@ -130,8 +127,8 @@ LoopTime time_loop(const railvib::Study& study) {
   const auto w0 = std::chrono::steady_clock::now();
   const double c0 = thread_cpu_s();
   for (long k = 1; k <= samples; ++k) {
-    const double t_end = static_cast<double>(k) * sc.output_dt_s;
-    while (s.t < t_end - 1e-9 * sc.dt_s) {
+    const double t_end = static_cast<double>(k) * output_dt_s;
+    while (s.t < t_end - 1e-9 * dt_s) {
       if (!integrator->step(system, s, t_end, why)) throw std::runtime_error(why);
       ++t.steps;
     }
@@ -149,7 +146,7 @@ LoopTime time_loop(const railvib::Study& study) {
 Figures measure(const Case& c, int repeats) {
   Figures f;
   const railvib::Study study = load(c);
-  f.sleepers = study.track->sleepers;
+  f.sleepers = study.require_track().sleepers;
   std::vector<double> run_cpu, run_wall, step_cpu, step_wall;
   for (int r = 0; r < repeats; ++r) {
     const auto w0 = std::chrono::steady_clock::now();
@@ -220,7 +217,7 @@ double best_us(F&& f, int per_batch) {
 // µs per solve of S = M + ½h C + ¼h² K (h = 0.1 ms) of the case's track.
 void solve_figures(const Case& c) {
   const railvib::Study study = load(c);
-  const railvib::track::TrackModel track(*study.track, study.foundation_model);
+  const railvib::track::TrackModel track(study.require_track(), study.require_foundation());
   const double h = 1e-4;
   const Eigen::SparseMatrix<double> s = track.M() + (0.5 * h) * track.C() + (0.25 * h * h) * track.K();
   const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(s.rows(), -1.0, 1.0);

@@ -9,7 +9,6 @@
 #include <iostream>
 #include <map>
 #include <sstream>
-#include <stdexcept>
 
 #include <railvib/analysis/attenuation.hpp>
 #include <railvib/analysis/comparison.hpp>
@@ -19,6 +18,7 @@
 #include <railvib/analysis/spectrum.hpp>
 #include <railvib/analysis/third_octave.hpp>
 #include <railvib/analysis/time_series.hpp>
+#include <railvib/analysis/vibration_metrics.hpp>
 #include <railvib/core/error.hpp>
 #include <railvib/io/csv.hpp>
 #include <railvib/io/gnuplot.hpp>
@@ -84,13 +84,14 @@ double parse_double(const std::string& s, const std::string& option) {
   return v;
 }
 
-// Library functions report domain problems as std::invalid_argument; for the
-// user they are errors in this file's column.
+// Library functions report bad arguments as InputErrors without a location;
+// for the user they are errors in this file's column.
 template <class F>
 auto in_column(const an::TimeSeries& s, F&& f) -> decltype(f()) {
   try {
     return f();
-  } catch (const std::invalid_argument& e) {
+  } catch (const InputError& e) {
+    if (!e.where().empty()) throw;
     throw InputError({s.file.string(), 0, 0}, s.name, e.what());
   }
 }
@@ -117,20 +118,6 @@ Unit unit_of(const Args& a) {
   }
   u.level_label = "dB re " + io::format_number(u.reference) + " " + a.unit;
   return u;
-}
-
-void plot(io::OutputDir& out, const std::string& name, const std::string& script) {
-  {
-    std::ofstream gp(out.file(name + ".gp"));
-    gp << script;
-    if (!gp) throw std::runtime_error("cannot write " + name + ".gp");
-  }
-  std::string why;
-  if (!io::run_gnuplot(out.file(name + ".gp"), out.staging(), why)) {
-    std::cerr << "railvib analyze: warning: " << name << ".png not made: " << why << "\n";
-  } else {
-    (void)out.file(name + ".png");
-  }
 }
 
 // The single-series analysis of DESIGN §6.
@@ -238,10 +225,10 @@ void analyse_one(const an::TimeSeries& s, const Args& a, const Unit& u, io::Outp
   if (a.plot) {
     const std::string what = s.name + " (" + s.file.filename().string() + ")";
     const double f_plot = bands.back().upper_hz;
-    plot(out, "spectrum", an::plots::spectrum_script("spectrum.csv", "spectrum.png", "Amplitude spectrum of " + what, a.unit,
+    plot(out, "analyze", "spectrum", an::plots::spectrum_script("spectrum.csv", "spectrum.png", "Amplitude spectrum of " + what, a.unit,
                                                      f_plot, sp.bins() > 20000 ? an::plots::max_envelope(sp, f_plot, 4000)
                                                                                : std::vector<std::array<double, 2>>{}));
-    plot(out, "third_octave",
+    plot(out, "analyze", "third_octave",
          an::plots::third_octave_script("third_octave.csv", "third_octave.png",
                                         "One-third-octave bands of " + what + (a.bands == "filter-bank" ? " (filter bank)" : ""),
                                         u.level_label));
@@ -249,7 +236,7 @@ void analyse_one(const an::TimeSeries& s, const Args& a, const Unit& u, io::Outp
       // Draw ≤ ~20 000 points, never coarser than τ/4.
       const auto coarsest = static_cast<std::size_t>(std::max(1.0, std::floor(an::kKbTau_s / (4 * dt))));
       const std::size_t every = std::clamp<std::size_t>((kb.kb_f.size() + 19999) / 20000, 1, coarsest);
-      plot(out, "kb", an::plots::kb_script("kb.csv", "kb.png", "DIN 4150-2 weighted severity of " + what, kb.kb_fmax,
+      plot(out, "analyze", "kb", an::plots::kb_script("kb.csv", "kb.png", "DIN 4150-2 weighted severity of " + what, kb.kb_fmax,
                                            s.t0_s + kb.kb_fmax_time_s, every));
     }
   }
@@ -317,10 +304,10 @@ void compare(const std::vector<an::TimeSeries>& all, const Args& a, io::OutputDi
   }
   spc.close();
   if (a.plot) {
-    plot(out, "comparison",
+    plot(out, "analyze", "comparison",
          an::plots::comparison_script("comparison.csv", "comparison.png", "Comparison with " + names[c.base], names, c.base,
                                       a.unit));
-    plot(out, "comparison_spectra",
+    plot(out, "analyze", "comparison_spectra",
          an::plots::comparison_spectra_script("comparison_spectra.csv", "comparison_spectra.png",
                                               "Single-sided amplitude spectra (DC not shown)", names, a.unit,
                                               a.band_max));
@@ -340,10 +327,9 @@ void attenuation(const std::vector<an::TimeSeries>& all, const std::vector<doubl
   }
   std::vector<double> ppv, kbf;
   for (const auto& s : all) {
-    std::vector<double> v(s.values);
-    for (double& x : v) x *= u.to_mm_s;
-    ppv.push_back(an::ppv(v));
-    kbf.push_back(in_column(s, [&] { return an::din4150_kb(v, s.dt_s).kb_fmax; }));
+    const auto m = in_column(s, [&] { return an::vibration_metrics(s.values, s.dt_s, u.to_mm_s); });
+    ppv.push_back(m.ppv * u.to_mm_s);  // the unit's factor scales the peak exactly (rounding is monotone)
+    kbf.push_back(m.kb_fmax);
   }
   an::BornitzOptions bo;
   if (a.bornitz_n != "free") bo.fixed_n = parse_double(a.bornitz_n, "bornitz-n");
@@ -386,7 +372,7 @@ void attenuation(const std::vector<an::TimeSeries>& all, const std::vector<doubl
       ymin = std::min(ymin, *std::min_element(y->begin(), y->end()));
       ymax = std::max(ymax, *std::max_element(y->begin(), y->end()));
     }
-    plot(out, "attenuation", an::plots::attenuation_script("attenuation.csv", "attenuation.png",
+    plot(out, "analyze", "attenuation", an::plots::attenuation_script("attenuation.csv", "attenuation.png",
                                                            "Attenuation with distance from the track: " + first.file.filename().string(),
                                                            ps, *dmin, *dmax, ymin, ymax));
   }
@@ -448,7 +434,7 @@ int run_analyze(int argc, char** argv) {
     (void)an::parse_window(a.window);
     (void)an::parse_peak_kind(a.peak);
     (void)an::parse_relative_to(a.relative);
-  } catch (const std::invalid_argument& e) {
+  } catch (const InputError& e) {
     throw po::error(e.what());
   }
   const Unit u = unit_of(a);

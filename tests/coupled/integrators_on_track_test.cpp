@@ -6,7 +6,11 @@
 #include <algorithm>
 #include <cmath>
 
+#include <fstream>
+#include <sstream>
+
 #include <railvib/coupled/simulation.hpp>
+#include <railvib/study/study.hpp>
 
 #include "support/cli_runner.hpp"
 

@@ -6,10 +6,13 @@
 #include <numeric>
 
 #include <railvib/coupled/simulation.hpp>
+#include <railvib/study/study.hpp>
 #include <railvib/io/csv.hpp>
 #include <railvib/vehicle/rigid_track.hpp>
 
 #include "support/cli_runner.hpp"
+#include "support/coupled_fixtures.hpp"
+#include "support/track_fixtures.hpp"
 
 using namespace railvib;
 using Catch::Matchers::Contains;
@@ -19,62 +22,8 @@ namespace {
 // One carriage (power-car data of the paper's Table 1) on a 60-sleeper
 // Mévergnies track on the CLM foundation.
 std::string study_text(const std::string& extra = "") {
-  return R"(format = 1
-title = "one carriage"
-[track]
-sleepers = 60
-spacing = 0.6
-elements_per_bay = 2
-transition_sleepers = 8
-[track.rail]
-E = 210e9
-I = 3055e-8
-rho = 7850
-A = 63.9e-4
-[track.railpad]
-k = 120e6
-c = 4e3
-[track.sleeper]
-mass = 150
-[track.ballast]
-k = 47e6
-c = 72e3
-[foundation]
-model = "clm"
-mass = 460
-k = 40e6
-c = 426e3
-k_coupling = 63e6
-c_coupling = -73e3
-[vehicle]
-model = "C"
-speed_kmh = 18
-hertz_constant = 1.0e11
-[vehicle.composition]
-[[vehicle.composition.bogie_types]]
-name = "Y230A"
-mass = 3261
-pitch_inertia = 2870
-wheelset_mass = 2009
-wheelsets = [1.5, -1.5]
-primary = { k = 2.09e6, c = 40e3 }
-secondary = { k = 2.45e6, c = 40e3 }
-[[vehicle.composition.carbodies]]
-name = "car"
-mass = 26721
-pitch_inertia = 1.15e6
-x = 0.0
-[[vehicle.composition.bogies]]
-name = "front"
-type = "Y230A"
-x = 7.0
-carbodies = ["car"]
-[[vehicle.composition.bogies]]
-name = "rear"
-type = "Y230A"
-x = -7.0
-carbodies = ["car"]
-[simulation]
+  return "format = 1\ntitle = \"one carriage\"\n" + testing::mevergnies_track_toml(60, 8, false) + testing::mevergnies_clm_toml() +
+         testing::power_car_toml("18") + R"([simulation]
 integrator = "newmark"
 dt = 1e-3
 output_dt = 1e-2
@@ -91,12 +40,9 @@ struct Built {
 Built build(const std::vector<std::string>& overrides = {}) {
   Built b{parse_study(study_text(), "one-car.toml", overrides), nullptr, nullptr, {}};
   const auto& vc = *b.study.vehicle;
-  vehicle::VehicleModelOptions o;
-  o.speed_m_s = vc.speed_m_s;
-  b.vehicle = std::make_shared<const vehicle::VehicleModel>(build_vehicle_model(vc.composition, vc.model, o));
-  o.rigid_rail_hertz_n_m1_5 = vc.hertz_constant_n_m1_5;
-  b.rigid = build_vehicle_model(vc.composition, vc.model, o);
-  b.track = std::make_shared<const track::TrackModel>(*b.study.track, b.study.foundation_model);
+  b.vehicle = std::make_shared<const vehicle::VehicleModel>(build_vehicle_model(vc.composition, vc.model, {.speed_m_s = vc.speed_m_s}));
+  b.rigid = vehicle::on_rigid_rail(*b.vehicle, vc.hertz_constant_n_m1_5);
+  b.track = std::make_shared<const track::TrackModel>(*b.study.track, b.study.require_foundation());
   return b;
 }
 

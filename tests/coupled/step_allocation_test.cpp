@@ -9,7 +9,11 @@
 // AddressSanitizer).
 #include <catch2/catch.hpp>
 
+#include <fstream>
+#include <sstream>
+
 #include <railvib/coupled/simulation.hpp>
+#include <railvib/study/study.hpp>
 #include <railvib/irregularity/irregularity_config.hpp>
 
 #include "support/cli_runner.hpp"
@@ -36,7 +40,7 @@ TEST_CASE("Steps of the coupled system allocate nothing", "[coupled][allocation]
     vehicle::VehicleModelOptions options;
     options.speed_m_s = v.speed_m_s;
     coupled::CoupledSystem system(std::make_shared<const vehicle::VehicleModel>(build_vehicle_model(v.composition, v.model, options)),
-                                  std::make_shared<const track::TrackModel>(*study.track, study.foundation_model),
+                                  std::make_shared<const track::TrackModel>(study.require_track(), study.require_foundation()),
                                   irregularity::make_rail_profile(*study.irregularity, -200, 100), v.hertz_constant_n_m1_5,
                                   v.speed_m_s, 5.0);
     // From the suspensions unstressed and every wheel 10 µm into the rail

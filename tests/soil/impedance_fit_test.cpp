@@ -15,39 +15,15 @@
 #include <railvib/study/study.hpp>
 #include <railvib/track/receptance.hpp>
 
+#include "support/track_fixtures.hpp"
+
 namespace {
 
 // 60 sleepers (36 m) instead of 160 keeps the test fast; the reference and
 // the candidates share the same track, so the comparison is like for like.
 std::string study_text(const std::string& foundation) {
-  return R"(format = 1
-[track]
-sleepers = 60
-spacing = 0.6
-transition_sleepers = 10
-[track.rail]
-E = 210e9
-I = 3055e-8
-rho = 7850
-A = 63.9e-4
-[track.railpad]
-k = 120e6
-c = 4e3
-[track.sleeper]
-mass = 150
-length = 2.6
-width = 0.3
-[track.ballast]
-k = 47e6
-c = 72e3
-[soil]
-layers = [
-  { thickness = 2.7, E = 129e6, nu = 0.3, rho = 1600, damping = 0.025 },
-  { thickness = 3.9, E = 227e6, nu = 0.3, rho = 2000, damping = 0.025 },
-  { E = 659e6, nu = 0.3, rho = 2000, damping = 0.025 },
-]
-[foundation]
-)" + foundation + "\n";
+  return "format = 1\n" + railvib::testing::mevergnies_track_toml(60) + "[soil]\n" + railvib::testing::mevergnies_soil_layers_toml() +
+         "[foundation]\n" + foundation + "\n";
 }
 
 std::vector<std::complex<double>> direct(const std::string& foundation, const std::vector<double>& f) {
@@ -74,16 +50,16 @@ TEST_CASE("impedance-fitted CLM beats the rigid subgrade against the layered-soi
   const double e_fit = max_db_error(fitted, ref), e_rigid = max_db_error(rigid, ref), e_t3 = max_db_error(table3, ref);
 
   const railvib::Study s = railvib::parse_study(study_text("model = \"impedance-fitted\""), "fit_test.toml");
-  const auto fit = railvib::soil::fit_clm(railvib::soil::clm_fit_spec_from_parameters(s.foundation->parameters));
+  const auto fit = railvib::soil::fit_clm(railvib::soil::clm_fit_spec(s.foundation->parameters, s.plugin_context()));
   std::cout << railvib::soil::describe(fit) << "  Table 3: m_f = 460 kg, k_f = 40 MN/m, d_f = 426 kN s/m, k_c = 63 MN/m, d_c = -73 kN s/m\n"
             << "  direct receptance vs layered-soil reference, max over 1-100 Hz: fitted " << e_fit << " dB, Table 3 CLM "
             << e_t3 << " dB, rigid subgrade " << e_rigid << " dB\n";
   CHECK(fit.parameters.passive());
   CHECK(2 * e_fit <= e_rigid);
-  // The paper quotes < 1 dB for its CLM against its FE reference; we reach
-  // 0.81 dB. 1.2 dB leaves margin for platform rounding in the fit while
-  // still failing a fit as poor as Table 3's values (1.6 dB here).
-  CHECK(e_fit < 1.2);
+  // The paper's own accuracy claim for the CLM against its FE soil (§4.3,
+  // Fig. 9): "the error remains below 1 dB" on the direct receptance over
+  // 0–100 Hz. A fit as poor as Table 3's values (1.6 dB here) fails it.
+  CHECK(e_fit < 1.0);
 }
 
 TEST_CASE("CLM chain flexibility: a finite chain's centre converges to the closed form") {
@@ -115,10 +91,10 @@ TEST_CASE("layered-soil refuses a time simulation and studies without a soil or 
   CHECK(why.find("frequency domain") != std::string::npos);
   std::string no_soil = study_text("model = \"layered-soil\"");
   no_soil.erase(no_soil.find("[soil]"), no_soil.find("[foundation]") - no_soil.find("[soil]"));
-  CHECK_THROWS_WITH(railvib::parse_study(no_soil, "x.toml"), Catch::Contains("needs the study's [soil]"));
+  CHECK_THROWS_WITH(railvib::parse_study(no_soil, "x.toml").require_foundation(), Catch::Contains("needs the study's [soil]"));
   std::string no_width = study_text("model = \"impedance-fitted\"");
   no_width.erase(no_width.find("width = 0.3"), 11);
-  CHECK_THROWS_WITH(railvib::parse_study(no_width, "x.toml"), Catch::Contains("sleeper footprint"));
+  CHECK_THROWS_WITH(railvib::parse_study(no_width, "x.toml").require_foundation(), Catch::Contains("sleeper footprint"));
 }
 
 TEST_CASE("[soil] input errors name the file, line and key") {

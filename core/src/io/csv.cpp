@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <charconv>
 #include <sstream>
-#include <stdexcept>
 #include <system_error>
 
 #include <railvib/core/error.hpp>
@@ -19,13 +18,13 @@ std::string format_number(double v) {
 
 CsvWriter::CsvWriter(const std::filesystem::path& file, const std::vector<std::string>& header)
     : file_(file), out_(file), columns_(header.size()) {
-  if (!out_) throw std::runtime_error("cannot write '" + file.string() + "'");
+  if (!out_) throw InputError({file.string(), 0, 0}, "", "cannot write this file");
   for (std::size_t i = 0; i < header.size(); ++i) out_ << (i ? "," : "") << header[i];
   out_ << '\n';
 }
 
 void CsvWriter::row(const double* values, std::size_t count) {
-  RAILVIB_ASSERT(count == columns_, "CSV row size differs from the header");
+  if (count != columns_) throw InputError({file_.string(), 0, 0}, "", "a row of " + std::to_string(count) + " values for " + std::to_string(columns_) + " columns");
   line_.clear();
   char buf[64];
   for (std::size_t i = 0; i < count; ++i) {
@@ -38,7 +37,7 @@ void CsvWriter::row(const double* values, std::size_t count) {
 }
 
 void CsvWriter::row(const std::string& first, const std::vector<double>& rest) {
-  RAILVIB_ASSERT(rest.size() + 1 == columns_, "CSV row size differs from the header");
+  if (rest.size() + 1 != columns_) throw InputError({file_.string(), 0, 0}, "", "a row of " + std::to_string(rest.size() + 1) + " values for " + std::to_string(columns_) + " columns");
   out_ << first;
   for (double v : rest) out_ << ',' << format_number(v);
   out_ << '\n';
@@ -46,7 +45,7 @@ void CsvWriter::row(const std::string& first, const std::vector<double>& rest) {
 
 void CsvWriter::close() {
   out_.flush();
-  if (!out_) throw std::runtime_error("write to '" + file_.string() + "' failed");
+  if (!out_) throw InputError({file_.string(), 0, 0}, "", "writing this file failed (disk full?)");
   out_.close();
 }
 

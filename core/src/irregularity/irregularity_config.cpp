@@ -1,51 +1,31 @@
 #include <railvib/irregularity/irregularity_config.hpp>
 
+#include <railvib/core/checks.hpp>
 #include <railvib/irregularity/fra_spectrum.hpp>
 
 namespace railvib::irregularity {
 
-IrregularityConfig read_irregularity_config(const study::Table& t, const study::Document& doc) {
-  IrregularityConfig c;
-  const std::string kind = t.string_or("kind", "none");
-  if (kind == "none") c.kind = IrregularityConfig::Kind::none;
-  else if (kind == "fra") c.kind = IrregularityConfig::Kind::fra;
-  else if (kind == "profile") c.kind = IrregularityConfig::Kind::profile;
-  else t.fail("kind", "must be \"none\", \"fra\" or \"profile\" (got \"" + kind + "\")");
-
-  // Every key is read and checked whatever the kind, so that switching a
-  // study between kinds (e.g. --set irregularity.kind=none) keeps it valid.
-  const auto cls = t.integer_or("fra_class", 6);
-  if (cls < 1 || cls > 6) t.fail("fra_class", "must be an FRA track class 1..6");
-  c.fra_class = static_cast<int>(cls);
-  c.wavelength_min_m = t.positive_or("wavelength_min", c.wavelength_min_m);
-  c.wavelength_max_m = t.positive_or("wavelength_max", c.wavelength_max_m);
-  if (!(c.wavelength_max_m > c.wavelength_min_m)) t.fail("wavelength_max", "must be greater than wavelength_min");
-  const auto n = t.integer_or("components", c.components);
-  if (n < 1 || n > 1000000) t.fail("components", "must be between 1 and 1000000");
-  c.components = static_cast<int>(n);
-  const auto seed = t.integer_or("seed", 1);
-  if (seed < 0) t.fail("seed", "must be >= 0");
-  c.seed = static_cast<unsigned long long>(seed);
-  if (c.kind == IrregularityConfig::Kind::profile || t.has("file")) {
-    c.profile_file = doc.resolve(t.string("file"));
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(c.profile_file, ec)) t.fail("file", "no such file: " + c.profile_file.string());
+void IrregularityConfig::validate() const {
+  if (fra_class < 1 || fra_class > 6) throw InputError("IrregularityConfig.fra_class", "must be an FRA track class 1..6");
+  checks::positive("IrregularityConfig.wavelength_min_m", wavelength_min_m);
+  checks::positive("IrregularityConfig.wavelength_max_m", wavelength_max_m);
+  if (!(wavelength_max_m > wavelength_min_m)) {
+    throw InputError("IrregularityConfig.wavelength_max_m", "must be greater than wavelength_min");
   }
-  if (t.has("defects")) {
-    for (const auto& d : t.tables("defects")) {
-      LocalDefect def;
-      def.x_start_m = d.number("x");
-      def.length_m = d.positive("length");
-      def.amplitude_m = d.number("amplitude");
-      d.finish();
-      c.defects.push_back(def);
-    }
+  checks::between("IrregularityConfig.components", components, 1, 1000000);
+  if (kind == Kind::profile && profile_file.empty()) {
+    throw InputError("IrregularityConfig.profile_file", "missing: kind profile needs a CSV file (x_m,h_m)");
   }
-  t.finish();
-  return c;
+  for (std::size_t i = 0; i < defects.size(); ++i) {
+    const std::string d = "IrregularityConfig.defects[" + std::to_string(i) + "].";
+    checks::finite(d + "x_start_m", defects[i].x_start_m);
+    checks::positive(d + "length_m", defects[i].length_m);
+    checks::finite(d + "amplitude_m", defects[i].amplitude_m);
+  }
 }
 
 RailProfile make_rail_profile(const IrregularityConfig& c, double x_begin_m, double x_end_m) {
+  c.validate();
   RailProfile p;
   switch (c.kind) {
     case IrregularityConfig::Kind::none: break;

@@ -3,14 +3,13 @@
 
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
 
 #include <Eigen/Eigenvalues>
 
 namespace railvib::multibody {
 
 namespace {
-[[noreturn]] void bad(const std::string& what) { throw std::invalid_argument("multibody model: " + what); }
+[[noreturn]] void bad(const std::string& what) { throw InputError("multibody::ModelBuilder", what); }
 }  // namespace
 
 int Model::body_index(const std::string& name) const {
@@ -18,6 +17,13 @@ int Model::body_index(const std::string& name) const {
     if (bodies_[i].name == name) return static_cast<int>(i);
   }
   return -1;
+}
+
+Model Model::with_force(std::shared_ptr<const Force> f) const {
+  if (!f) bad("null force");
+  Model m = *this;
+  m.forces_.push_back(std::move(f));
+  return m;
 }
 
 ModelBuilder::ModelBuilder(int dofs) {

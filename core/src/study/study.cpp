@@ -2,6 +2,11 @@
 
 #include <cmath>
 
+#include <railvib/core/checks.hpp>
+#include <railvib/study/sections.hpp>
+
+#include "validated.hpp"
+
 namespace railvib {
 
 std::vector<double> ReceptanceConfig::frequencies_hz() const {
@@ -12,16 +17,26 @@ std::vector<double> ReceptanceConfig::frequencies_hz() const {
   return f;
 }
 
+void ReceptanceConfig::validate() const {
+  checks::non_negative("ReceptanceConfig.f_min_hz", f_min_hz);
+  checks::positive("ReceptanceConfig.f_max_hz", f_max_hz);
+  checks::positive("ReceptanceConfig.f_step_hz", f_step_hz);
+  if (!(f_max_hz > f_min_hz)) throw InputError("ReceptanceConfig.f_max_hz", "f_max must be greater than f_min");
+  if ((f_max_hz - f_min_hz) / f_step_hz > 1e7) throw InputError("ReceptanceConfig.f_step_hz", "more than 10 million frequencies");
+}
+
 namespace {
+
+const study::detail::FieldKeys kReceptanceKeys{
+    "ReceptanceConfig", {{"f_min_hz", "f_min"}, {"f_max_hz", "f_max"}, {"f_step_hz", "f_step"}}};
 
 ReceptanceConfig read_receptance(const study::Table& t) {
   ReceptanceConfig r;
-  r.f_min_hz = t.non_negative_or("f_min", r.f_min_hz);
-  r.f_max_hz = t.positive_or("f_max", r.f_max_hz);
-  r.f_step_hz = t.positive_or("f_step", r.f_step_hz);
-  if (!(r.f_max_hz > r.f_min_hz)) t.fail(t.has("f_max") ? "f_max" : "f_min", "f_max must be greater than f_min");
-  if ((r.f_max_hz - r.f_min_hz) / r.f_step_hz > 1e7) t.fail("f_step", "more than 10 million frequencies");
+  r.f_min_hz = t.number_or("f_min", r.f_min_hz);
+  r.f_max_hz = t.number_or("f_max", r.f_max_hz);
+  r.f_step_hz = t.number_or("f_step", r.f_step_hz);
   t.finish();
+  study::detail::validated(t, {kReceptanceKeys}, [&] { r.validate(); });
   return r;
 }
 
@@ -35,19 +50,17 @@ Study read(std::shared_ptr<study::Document> doc) {
   if (root.has("plugin_path")) {
     for (const auto& p : root.strings("plugin_path")) s.plugin_path.push_back(doc->resolve(p));
   }
-  if (auto t = root.optional_table("track")) s.track = track::read_track_config(*t);
+  if (auto t = root.optional_table("track")) s.track = study::read_track(*t);
   if (auto t = root.optional_table("receptance")) s.receptance = read_receptance(*t);
-  if (auto t = root.optional_table("vehicle")) s.vehicle = vehicle::read_vehicle_config(*t, *doc);
-  if (auto t = root.optional_table("soil")) s.soil = soil::read_soil_config(*t);
-  if (auto t = root.optional_table("irregularity")) s.irregularity = irregularity::read_irregularity_config(*t, *doc);
-  if (auto t = root.optional_table("simulation")) s.simulation = coupled::read_simulation_config(*t);
+  if (auto t = root.optional_table("vehicle")) s.vehicle = study::read_vehicle(*t, *doc);
+  if (auto t = root.optional_table("soil")) s.soil = study::read_soil(*t);
+  if (auto t = root.optional_table("irregularity")) s.irregularity = study::read_irregularity(*t, *doc);
+  if (auto t = root.optional_table("simulation")) s.simulation = study::read_simulation(*t);
   if (auto t = root.optional_table("foundation")) {
     FoundationSpec f;
     f.model = t->string("model");
     f.where = t->where("model");
     f.parameters = t->parameters({"model"});
-    soil::add_host_parameters(s.soil ? &*s.soil : nullptr, s.track ? &*s.track : nullptr, f.parameters);
-    s.foundation_model = s.plugin_loader().make_foundation(f.model, f.parameters);
     s.foundation = std::move(f);
   }
   root.finish();
@@ -64,22 +77,32 @@ Study parse_study(const std::string& text, const std::string& name, const std::v
   return read(study::Document::parse(text, name, overrides));
 }
 
-const track::TrackConfig& Study::require_track() const {
-  if (!track) throw InputError(document->root().where(), "track", "this command needs a [track] section");
-  return *track;
-}
-const ReceptanceConfig& Study::require_receptance() const {
-  if (!receptance) throw InputError(document->root().where(), "receptance", "this command needs a [receptance] section");
-  return *receptance;
-}
-std::shared_ptr<const Foundation> Study::require_foundation() const {
-  if (!foundation_model) throw InputError(document->root().where(), "foundation", "this command needs a [foundation] section");
-  return foundation_model;
+namespace {
+
+template <class T>
+const T& required(const std::optional<T>& section, const Study& s, const char* name) {
+  if (!section) throw InputError(s.document->root().where(), name, std::string("this command needs a [") + name + "] section");
+  return *section;
 }
 
-const vehicle::VehicleConfig& Study::require_vehicle() const {
-  if (!vehicle) throw InputError(document->root().where(), "vehicle", "this command needs a [vehicle] section");
-  return *vehicle;
+}  // namespace
+
+const track::TrackConfig& Study::require_track() const { return required(track, *this, "track"); }
+const ReceptanceConfig& Study::require_receptance() const { return required(receptance, *this, "receptance"); }
+const vehicle::VehicleConfig& Study::require_vehicle() const { return required(vehicle, *this, "vehicle"); }
+const soil::SoilConfig& Study::require_soil() const { return required(soil, *this, "soil"); }
+const SimulationConfig& Study::require_simulation() const { return required(simulation, *this, "simulation"); }
+
+PluginContext Study::plugin_context() const {
+  PluginContext c;
+  if (track) c = foundation_context(*track);
+  if (soil) c.soil_layers = soil->layers;
+  return c;
+}
+
+std::shared_ptr<const Foundation> Study::require_foundation() const {
+  const FoundationSpec& f = required(foundation, *this, "foundation");
+  return plugin_loader().make_foundation(f.model, f.parameters, plugin_context());
 }
 
 }  // namespace railvib

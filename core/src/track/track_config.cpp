@@ -1,46 +1,30 @@
 #include <railvib/track/track_config.hpp>
 
+#include <railvib/core/checks.hpp>
+
 namespace railvib::track {
 
-TrackConfig read_track_config(const study::Table& t) {
-  TrackConfig c;
-  const auto sleepers = t.integer("sleepers");
-  if (sleepers < 3 || sleepers > 1000000) t.fail("sleepers", "must be between 3 and 1000000");
-  c.sleepers = static_cast<int>(sleepers);
-  c.spacing_m = t.positive("spacing");
-  const auto epb = t.integer_or("elements_per_bay", 2);
-  if (epb < 1 || epb > 64) t.fail("elements_per_bay", "must be between 1 and 64");
-  c.elements_per_bay = static_cast<int>(epb);
-  const auto nt = t.integer_or("transition_sleepers", 10);
-  if (nt < 0 || 2 * nt >= c.sleepers) t.fail("transition_sleepers", "must be >= 0 and leave flexible sleepers between the two transition zones");
-  c.transition_sleepers = static_cast<int>(nt);
-
-  const auto rail = t.table("rail");
-  c.rail.E_pa = rail.positive("E");
-  c.rail.I_m4 = rail.positive("I");
-  c.rail.rho_kg_m3 = rail.positive("rho");
-  c.rail.A_m2 = rail.positive("A");
-  rail.finish();
-
-  const auto pad = t.table("railpad");
-  c.railpad.k_n_m = pad.positive("k");
-  c.railpad.c_ns_m = pad.non_negative_or("c", 0);
-  pad.finish();
-
-  const auto sl = t.table("sleeper");
-  c.sleeper_mass_kg = sl.positive("mass");
-  c.sleeper_length_m = sl.positive_or("length", 0);
-  c.sleeper_width_m = sl.positive_or("width", 0);
-  if (c.sleeper_width_m > c.spacing_m) sl.fail("width", "wider than the sleeper spacing");
-  sl.finish();
-
-  const auto b = t.table("ballast");
-  c.ballast.k_n_m = b.positive("k");
-  c.ballast.c_ns_m = b.non_negative_or("c", 0);
-  b.finish();
-
-  t.finish();
-  return c;
+void TrackConfig::validate() const {
+  checks::between("TrackConfig.sleepers", sleepers, 3, 1000000);
+  checks::positive("TrackConfig.spacing_m", spacing_m);
+  checks::between("TrackConfig.elements_per_bay", elements_per_bay, 1, 64);
+  if (transition_sleepers < 0 || 2 * transition_sleepers >= sleepers) {
+    throw InputError("TrackConfig.transition_sleepers",
+                     "must be >= 0 and leave flexible sleepers between the two transition zones (got " +
+                         std::to_string(transition_sleepers) + " of " + std::to_string(sleepers) + " sleepers)");
+  }
+  checks::positive("TrackConfig.rail.E_pa", rail.E_pa);
+  checks::positive("TrackConfig.rail.I_m4", rail.I_m4);
+  checks::positive("TrackConfig.rail.rho_kg_m3", rail.rho_kg_m3);
+  checks::positive("TrackConfig.rail.A_m2", rail.A_m2);
+  checks::positive("TrackConfig.railpad.k_n_m", railpad.k_n_m);
+  checks::non_negative("TrackConfig.railpad.c_ns_m", railpad.c_ns_m);
+  checks::positive("TrackConfig.sleeper_mass_kg", sleeper_mass_kg);
+  checks::non_negative("TrackConfig.sleeper_length_m", sleeper_length_m);
+  checks::non_negative("TrackConfig.sleeper_width_m", sleeper_width_m);
+  if (sleeper_width_m > spacing_m) throw InputError("TrackConfig.sleeper_width_m", "wider than the sleeper spacing");
+  checks::positive("TrackConfig.ballast.k_n_m", ballast.k_n_m);
+  checks::non_negative("TrackConfig.ballast.c_ns_m", ballast.c_ns_m);
 }
 
 }  // namespace railvib::track

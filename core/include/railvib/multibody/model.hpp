@@ -51,6 +51,10 @@ class Model {
   /// Half-bandwidth of M: max |j − k| over structurally non-zero entries.
   [[nodiscard]] int mass_bandwidth() const noexcept { return bandwidth_; }
 
+  /// This model with one more applied force (the bodies, coordinates and
+  /// pattern are shared by value; nothing is rebuilt).
+  [[nodiscard]] Model with_force(std::shared_ptr<const Force> f) const;
+
  private:
   friend class ModelBuilder;
   int dofs_ = 0;
@@ -64,9 +68,9 @@ class Model {
   int bandwidth_ = 0;
 };
 
-/// Collects bodies and forces; build() checks and freezes them. Programming
-/// errors in the arguments (an index out of range, a negative mass) throw
-/// std::invalid_argument naming the body or element.
+/// Collects bodies and forces; build() checks and freezes them. Bad arguments
+/// (an index out of range, a negative mass) throw InputError naming the body
+/// or element.
 class ModelBuilder {
  public:
   explicit ModelBuilder(int dofs);

@@ -4,10 +4,7 @@
 // d_c) whose dynamic flexibility between sleepers matches the soil's
 // footprint flexibility (footprint.hpp) over a frequency band.
 //
-// Model: an infinite chain, per sleeper s = k_f + iωd_f − ω²m_f to the
-// bedrock and t = k_c + iωd_c to each neighbour. Its flexibility between
-// sleepers n apart is F_n = z^{|n|} / √(s (s + 4t)), z the root of
-// t z² − (s + 2t) z + t = 0 with |z| < 1.
+// Model: the infinite CLM chain of clm_chain.hpp.
 // Target: F_0, F_1, F_2 of the soil (or a CSV of F_0, F_1) at log-spaced
 // frequencies in the band. Residuals: the complex logarithm ln(F_clm/F_target)
 // (real part = level error in nepers, imaginary part = phase error),
@@ -15,7 +12,7 @@
 // sleepers but the direct term dominates the receptance; these weights give
 // the smallest receptance error on the Mévergnies case, docs/soil.md).
 // Solver: Levenberg–Marquardt on scaled parameters, from a few starts, with
-// the passivity bounds d_c ≥ −d_f/4 and k_c ≥ −k_f/4 (foundations/clm/clm.cpp)
+// the passivity bounds d_c ≥ −d_f/4 and k_c ≥ −k_f/4 (railvib/plugin/clm.hpp)
 // enforced by projection. An unconstrained fit is run as well; when it is
 // better and not passive, the report says so and the passive one is kept.
 #include <complex>
@@ -24,25 +21,12 @@
 #include <vector>
 
 #include <railvib/core/parameters.hpp>
+#include <railvib/plugin/context.hpp>
+#include <railvib/soil/clm_chain.hpp>
 #include <railvib/soil/footprint.hpp>
 #include <railvib/soil/layered_soil.hpp>
 
 namespace railvib::soil {
-
-struct ClmParameters {
-  double mass_kg = 0;
-  double k_n_m = 0;
-  double c_ns_m = 0;
-  double k_coupling_n_m = 0;
-  double c_coupling_ns_m = 0;
-  [[nodiscard]] bool passive() const {
-    return mass_kg >= 0 && k_n_m > 0 && c_ns_m >= 0 && c_ns_m + 4 * std::min(c_coupling_ns_m, 0.0) >= 0 &&
-           k_n_m + 4 * std::min(k_coupling_n_m, 0.0) >= 0;
-  }
-};
-
-/// Flexibility F_n of the infinite CLM chain [m/N] at ω (e^{+iωt}).
-[[nodiscard]] std::complex<double> clm_chain_flexibility(const ClmParameters& p, double omega_rad_s, int n);
 
 /// What to fit: the soil (layers + footprint + spacing) or a target CSV.
 struct ClmFitSpec {
@@ -55,6 +39,11 @@ struct ClmFitSpec {
   /// CSV of frequency_hz,direct_re,direct_im[,cross_re,cross_im]: the
   /// flexibility [m/N] of a footprint (direct) and to its neighbour (cross).
   std::filesystem::path target_csv;
+
+  /// Throws InputError naming the field ("ClmFitSpec.f_hi_hz"): 0 < f_lo <
+  /// f_hi, 3–2000 frequencies, spacing > 0 and, without a target, valid
+  /// layers and a footprint.
+  void validate() const;
 };
 
 struct ClmFit {
@@ -72,19 +61,15 @@ struct ClmFit {
 
 /// Reads [foundation] keys of "impedance-fitted": `band = [f_lo, f_hi]` Hz
 /// (default [1, 100]), `frequencies` (default 24), `target` (CSV path,
-/// relative to the study's folder), and the host's reserved soil.* / track.*
-/// keys (layered_soil.hpp). Without `target` the study needs [soil] and the
-/// sleeper footprint ([track.sleeper] length, width).
-[[nodiscard]] ClmFitSpec clm_fit_spec_from_parameters(const Parameters& p);
+/// relative to the study's folder); the soil, the sleeper spacing and the
+/// footprint come from `context`. Without `target` the study needs [soil] and
+/// the sleeper footprint ([track.sleeper] length, width).
+[[nodiscard]] ClmFitSpec clm_fit_spec(const Parameters& p, const PluginContext& context);
 
-/// Fits; throws NumericalError when no passive fit exists.
+/// Fits (checks `spec` first); throws NumericalError when no passive fit exists.
 [[nodiscard]] ClmFit fit_clm(const ClmFitSpec& spec);
 
 /// Human-readable summary (parameters, errors, passivity note).
 [[nodiscard]] std::string describe(const ClmFit& fit);
-
-/// clm_fit.csv (parameter,value: the five parameters in SI units and the
-/// errors) and clm_fit.toml (a [foundation] section for model = "clm").
-void write_clm_fit(const ClmFit& fit, const std::filesystem::path& csv, const std::filesystem::path& toml);
 
 }  // namespace railvib::soil

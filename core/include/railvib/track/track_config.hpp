@@ -1,9 +1,8 @@
 #pragma once
-// Track description as given in a study file ([track], DESIGN §4–5).
+// Track description ([track] of a study, DESIGN §4–5).
 // Rail and railpad values are per rail / per rail seat; the model condenses
 // both rails (2·E·I, 2·ρ·A, 2·k_p, 2·c_p). Sleeper and ballast values are per
 // sleeper.
-#include <railvib/study/document.hpp>
 
 namespace railvib::track {
 
@@ -24,7 +23,7 @@ struct TrackConfig {
   int sleepers = 160;
   double spacing_m = 0.6;
   int elements_per_bay = 2;
-  RailProperties rail;            ///< one rail
+  RailProperties rail{};          ///< one rail
   KelvinElement railpad{120e6, 4e3};  ///< one rail seat
   double sleeper_mass_kg = 150;
   double sleeper_length_m = 0;    ///< across the track; 0 = not given
@@ -33,9 +32,13 @@ struct TrackConfig {
   /// Sleepers at each end over which the support stiffens smoothly towards
   /// the rigid track beyond (see docs/track-model.md).
   int transition_sleepers = 10;
-};
 
-/// Reads [track] (and its sub-tables); every value is checked.
-TrackConfig read_track_config(const study::Table& track);
+  /// Throws InputError naming the field ("TrackConfig.spacing_m"): at least
+  /// 3 sleepers (at most 10⁶), spacing > 0, 1–64 elements per bay, transition
+  /// zones that leave flexible sleepers between them, positive rail
+  /// properties, masses and stiffnesses, damping ≥ 0, a footprint no wider
+  /// than the spacing.
+  void validate() const;
+};
 
 }  // namespace railvib::track

@@ -6,7 +6,7 @@
 // or computed from the radii (hertz.hpp).
 #include <string>
 
-#include <railvib/study/document.hpp>
+#include <railvib/core/error.hpp>
 #include <railvib/vehicle/composition.hpp>
 #include <railvib/vehicle/hertz.hpp>
 
@@ -28,11 +28,11 @@ struct VehicleConfig {
   HertzGeometry hertz;
   Composition composition;
   SourceLocation where;  ///< the [vehicle] table
-};
 
-/// Reads and checks [vehicle]. A composition file named by
-/// `composition_file` is resolved against the study's folder and read with
-/// its own file name in every error.
-[[nodiscard]] VehicleConfig read_vehicle_config(const study::Table& t, const study::Document& doc);
+  /// Throws InputError naming the field ("VehicleConfig.wheel_radius_m"):
+  /// speed ≥ 0, wheel radius > 0, K_Hz > 0 (or, from radii, a valid
+  /// `hertz`), and a valid composition (vehicle::validate).
+  void validate() const;
+};
 
 }  // namespace railvib::vehicle

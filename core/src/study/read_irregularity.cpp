@@ -1,0 +1,63 @@
+#include <railvib/study/sections.hpp>
+
+#include <algorithm>
+#include <filesystem>
+
+#include "validated.hpp"
+
+namespace railvib::study {
+
+using namespace railvib::irregularity;
+
+namespace {
+
+const detail::FieldKeys kIrregularityKeys{"IrregularityConfig",
+                                          {{"fra_class", "fra_class"},
+                                           {"wavelength_min_m", "wavelength_min"},
+                                           {"wavelength_max_m", "wavelength_max"},
+                                           {"components", "components"},
+                                           {"profile_file", "file"},
+                                           {"defects[].x_start_m", "defects[].x"},
+                                           {"defects[].length_m", "defects[].length"},
+                                           {"defects[].amplitude_m", "defects[].amplitude"}}};
+
+}  // namespace
+
+IrregularityConfig read_irregularity(const Table& t, const Document& doc) {
+  IrregularityConfig c;
+  const std::string kind = t.string_or("kind", "none");
+  if (kind == "none") c.kind = IrregularityConfig::Kind::none;
+  else if (kind == "fra") c.kind = IrregularityConfig::Kind::fra;
+  else if (kind == "profile") c.kind = IrregularityConfig::Kind::profile;
+  else t.fail("kind", "must be \"none\", \"fra\" or \"profile\" (got \"" + kind + "\")");
+
+  // Every key is read and checked whatever the kind, so that switching a
+  // study between kinds (e.g. --set irregularity.kind=none) keeps it valid.
+  c.fra_class = static_cast<int>(std::clamp<std::int64_t>(t.integer_or("fra_class", 6), -1, 7));
+  c.wavelength_min_m = t.number_or("wavelength_min", c.wavelength_min_m);
+  c.wavelength_max_m = t.number_or("wavelength_max", c.wavelength_max_m);
+  c.components = static_cast<int>(std::clamp<std::int64_t>(t.integer_or("components", c.components), -1, 1000001));
+  const auto seed = t.integer_or("seed", 1);
+  if (seed < 0) t.fail("seed", "must be >= 0");
+  c.seed = static_cast<unsigned long long>(seed);
+  if (c.kind == IrregularityConfig::Kind::profile || t.has("file")) {
+    c.profile_file = doc.resolve(t.string("file"));
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(c.profile_file, ec)) t.fail("file", "no such file: " + c.profile_file.string());
+  }
+  if (t.has("defects")) {
+    for (const auto& d : t.tables("defects")) {
+      LocalDefect def;
+      def.x_start_m = d.number("x");
+      def.length_m = d.number("length");
+      def.amplitude_m = d.number("amplitude");
+      d.finish();
+      c.defects.push_back(def);
+    }
+  }
+  t.finish();
+  detail::validated(t, {kIrregularityKeys}, [&] { c.validate(); });
+  return c;
+}
+
+}  // namespace railvib::study

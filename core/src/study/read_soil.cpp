@@ -1,0 +1,56 @@
+#include <railvib/study/sections.hpp>
+
+#include "validated.hpp"
+
+namespace railvib::study {
+
+using namespace railvib::soil;
+
+namespace {
+
+const detail::FieldKeys kSoilKeys{"SoilConfig",
+                                  {{"layers", "layers"},
+                                   {"layers[].thickness_m", "layers[].thickness"},
+                                   {"layers[].E_pa", "layers[].E"},
+                                   {"layers[].nu", "layers[].nu"},
+                                   {"layers[].rho_kg_m3", "layers[].rho"},
+                                   {"layers[].damping", "layers[].damping"},
+                                   {"receivers_m", "receivers"},
+                                   {"greens_frequencies_hz", "greens_frequencies"},
+                                   {"greens_distances_m", "greens_distances"}}};
+
+}  // namespace
+
+SoilConfig read_soil(const Table& t) {
+  SoilConfig c;
+  c.where = t.where("layers");
+  const auto layers = t.tables("layers");
+  for (std::size_t i = 0; i < layers.size(); ++i) {
+    const auto& lt = layers[i];
+    const bool last = i + 1 == layers.size();
+    Layer l;
+    if (last && lt.has("thickness")) {
+      lt.fail("thickness", "the last layer is the half-space and has no thickness (add a layer below it)");
+    }
+    if (!last) {
+      if (!lt.has("thickness")) {
+        lt.fail("thickness", "missing: only the last layer (the half-space) has no thickness; a layer above it needs one");
+      }
+      l.thickness_m = lt.number("thickness");
+    }
+    l.E_pa = lt.number("E");
+    l.nu = lt.number("nu");
+    l.rho_kg_m3 = lt.number("rho");
+    l.damping = lt.number_or("damping", 0.0);
+    lt.finish();
+    c.layers.push_back(l);
+  }
+  if (t.has("receivers")) c.receivers_m = t.numbers("receivers");
+  if (t.has("greens_frequencies")) c.greens_frequencies_hz = t.numbers("greens_frequencies");
+  if (t.has("greens_distances")) c.greens_distances_m = t.numbers("greens_distances");
+  t.finish();
+  detail::validated(t, {kSoilKeys}, [&] { c.validate(); });
+  return c;
+}
+
+}  // namespace railvib::study
