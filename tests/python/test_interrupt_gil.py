@@ -12,7 +12,8 @@ from conftest import EXAMPLES
 
 CHILD = r"""
 import sys, time, railvib
-study = railvib.Study.load(sys.argv[1])   # the whole Thalys passage: many seconds
+# the whole Thalys passage at a fifth of its step: 183 600 steps, seconds
+study = railvib.Study.load(sys.argv[1], ["simulation.dt=2e-5"])
 print("running", flush=True)
 try:
     railvib.simulate(study)
@@ -34,12 +35,12 @@ def test_ctrl_c_stops_a_long_simulation():
     stopped_after = time.monotonic() - sent
     assert child.returncode == 3, err
     assert out.strip() == "interrupted"
-    # checked every 16 output samples (16 ms of train time, ~0.1 s of computing)
+    # checked every 16 output samples (16 ms of train time, 800 steps: ~0.05 s of computing)
     assert stopped_after < 2.0
 
 
 def test_simulate_releases_the_gil():
-    study = railvib.Study.load(EXAMPLES / "thalys-mevergnies" / "C.toml", ["simulation.duration=0.1"])
+    study = railvib.Study.load(EXAMPLES / "thalys-mevergnies" / "C.toml", ["simulation.duration=0.5", "simulation.dt=2e-5"])
     done = threading.Event()
     worker = threading.Thread(target=lambda: (railvib.simulate(study), done.set()))
     ticks = 0
@@ -48,4 +49,4 @@ def test_simulate_releases_the_gil():
         ticks += 1
         time.sleep(0.001)
     worker.join()
-    assert ticks > 10  # a run of 0.1 s takes far more than 10 ms; with the GIL held this stays ~0
+    assert ticks > 10  # 25 000 steps take far more than 10 ms; with the GIL held this stays ~0
