@@ -18,27 +18,26 @@ namespace py = pybind11;
 
 using DoubleArray = py::array_t<double, py::array::c_style | py::array::forcecast>;
 
+inline py::array read_only(py::array a) {
+  py::detail::array_proxy(a.ptr())->flags &= ~py::detail::npy_api::NPY_ARRAY_WRITEABLE_;
+  return a;
+}
+
 /// A read-only numpy array owning `v` (moved, not copied).
 template <class T>
 py::array owning_array(std::vector<T>&& v, std::vector<py::ssize_t> shape = {}) {
   auto* heap = new std::vector<T>(std::move(v));
   py::capsule owner(heap, [](void* p) { delete static_cast<std::vector<T>*>(p); });
   if (shape.empty()) shape = {static_cast<py::ssize_t>(heap->size())};
-  py::array a(py::dtype::of<T>(), shape, heap->data(), owner);
-  py::detail::array_proxy(a.ptr())->flags &= ~py::detail::npy_api::NPY_ARRAY_WRITEABLE_;
-  return a;
+  return read_only(py::array(py::dtype::of<T>(), shape, heap->data(), owner));
 }
 
 /// A read-only row-major (rows × cols) view of `data`, kept alive by `base`.
 inline py::array view(const double* data, py::ssize_t rows, py::ssize_t cols, py::handle base) {
-  py::array a(py::dtype::of<double>(), {rows, cols}, data, base);
-  py::detail::array_proxy(a.ptr())->flags &= ~py::detail::npy_api::NPY_ARRAY_WRITEABLE_;
-  return a;
+  return read_only(py::array(py::dtype::of<double>(), {rows, cols}, data, base));
 }
 inline py::array view(const double* data, py::ssize_t n, py::handle base) {
-  py::array a(py::dtype::of<double>(), {n}, data, base);
-  py::detail::array_proxy(a.ptr())->flags &= ~py::detail::npy_api::NPY_ARRAY_WRITEABLE_;
-  return a;
+  return read_only(py::array(py::dtype::of<double>(), {n}, data, base));
 }
 
 /// The samples of a 1-D float64 array.
