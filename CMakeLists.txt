@@ -45,6 +45,7 @@ include(RailvibPlugin)
 add_subdirectory(core)
 add_subdirectory(analysis)
 add_subdirectory(propagation)
+add_subdirectory(campaign)
 # railvib::railvib: every library and the facade header <railvib/railvib.hpp>.
 add_library(railvib_all INTERFACE)
 add_library(railvib::railvib ALIAS railvib_all)

@@ -90,7 +90,9 @@ bool FreeFieldModel::fits(const soil::GroundForces& forces) const {
          std::abs(forces.dt_s() - dt_) <= 1e-9 * dt_;
 }
 
-FreeFieldResult FreeFieldModel::velocity(const soil::GroundForces& forces) const {
+FreeFieldResult FreeFieldModel::velocity(const soil::GroundForces& forces) const { return velocity(forces, options_.threads); }
+
+FreeFieldResult FreeFieldModel::velocity(const soil::GroundForces& forces, int threads) const {
   if (!fits(forces)) {
     throw InputError("FreeFieldModel", "the forces do not fit this model (other sleepers, length or time step)");
   }
@@ -107,34 +109,29 @@ FreeFieldResult FreeFieldModel::velocity(const soil::GroundForces& forces) const
     F[s] = analysis::fourier_transform(x, dt, n_fft_).values;
   }
 
-  // 3. Interpolate each pair onto the fine grid and superpose. Each worker
-  // sums its own pairs (interleaved) into its partial spectra; the partials
-  // are added in worker order below.
-  const int workers = worker_count(options_.threads, S * R);
-  std::vector<std::vector<std::vector<Complex>>> partial(
-      static_cast<std::size_t>(workers), std::vector<std::vector<Complex>>(R, std::vector<Complex>(K + 1, 0.0)));
-  struct Ffts {
-    analysis::RealFft small, big;
-  };
-  std::vector<std::unique_ptr<Ffts>> ffts(static_cast<std::size_t>(workers));
-  parallel_for(S * R, workers, Schedule::interleaved, [&](std::size_t p, int t) {
-    auto& fw = ffts[static_cast<std::size_t>(t)];
-    if (!fw) fw = std::make_unique<Ffts>(Ffts{analysis::RealFft(Lc), analysis::RealFft(Lf)});
-    auto& U = partial[static_cast<std::size_t>(t)];
-    auto cb = fw->small.complex_buffer();
-    std::fill(cb.begin(), cb.end(), Complex(0));
-    for (std::size_t m = 0; m <= M; ++m) cb[m] = Hc_[p][m];
-    fw->small.inverse();
-    const auto h = fw->small.real_buffer();
-    auto rb = fw->big.real_buffer();
-    std::fill(rb.begin(), rb.end(), 0.0);
-    const double scale = 1.0 / static_cast<double>(Lc);
-    for (std::size_t i = 0; i < Lc / 2; ++i) rb[i] = h[i] * scale;
-    for (std::size_t i = Lc / 2; i < Lc; ++i) rb[Lf - Lc + i] = h[i] * scale;
-    fw->big.forward();
-    const auto Hf = fw->big.complex_buffer();
-    const std::size_t s = p / R, j = p % R;
-    for (std::size_t k = 0; k <= K; ++k) U[j][k] += Hf[k] * F[s][k];
+  // 3. Interpolate each pair onto the fine grid and superpose. A receiver's
+  // sum runs over the sleepers in order on one worker, so the result does
+  // not depend on the number of workers.
+  const int workers = worker_count(threads, R);
+  std::vector<std::vector<Complex>> U(R, std::vector<Complex>(K + 1, 0.0));
+  parallel_for(R, workers, Schedule::interleaved, [&](std::size_t j, int) {
+    analysis::RealFft small(Lc), big(Lf);
+    for (std::size_t s = 0; s < S; ++s) {
+      const std::size_t p = s * R + j;
+      auto cb = small.complex_buffer();
+      std::fill(cb.begin(), cb.end(), Complex(0));
+      for (std::size_t m = 0; m <= M; ++m) cb[m] = Hc_[p][m];
+      small.inverse();
+      const auto h = small.real_buffer();
+      auto rb = big.real_buffer();
+      std::fill(rb.begin(), rb.end(), 0.0);
+      const double scale = 1.0 / static_cast<double>(Lc);
+      for (std::size_t i = 0; i < Lc / 2; ++i) rb[i] = h[i] * scale;
+      for (std::size_t i = Lc / 2; i < Lc; ++i) rb[Lf - Lc + i] = h[i] * scale;
+      big.forward();
+      const auto Hf = big.complex_buffer();
+      for (std::size_t k = 0; k <= K; ++k) U[j][k] += Hf[k] * F[s][k];
+    }
   });
 
   FreeFieldResult out;
@@ -150,8 +147,7 @@ FreeFieldResult FreeFieldModel::velocity(const soil::GroundForces& forces) const
     V.n_fft = n_fft_;
     V.values.assign(n_fft_ / 2 + 1, 0.0);
     for (std::size_t k = 1; k <= K; ++k) {
-      Complex u = 0;
-      for (const auto& part : partial) u += part[j][k];
+      const Complex u = U[j][k];
       const double f = static_cast<double>(k) * df;
       const double w = f <= 0.9 * f_max ? 1.0 : 0.5 * (1 + std::cos(kPi * (f - 0.9 * f_max) / (0.1 * f_max)));
       V.values[k] = Complex(0, -2 * kPi * f) * u * w;

@@ -20,8 +20,9 @@
 // length and step, not on the forces: a FreeFieldModel computes it once and
 // applies it to any number of force sets of that shape (configurations,
 // irregularity samples). free_field_velocity() does both for one set.
-// Coarse frequencies and sleeper–receiver pairs are shared among threads
-// (parallel_for, a static schedule: the same bits for a given thread count).
+// Coarse frequencies (build) and receivers (apply) are shared among threads
+// (parallel_for): each item is computed whole by one worker, so the result
+// is the same bit for bit for any thread count.
 #include <cstddef>
 #include <vector>
 
@@ -76,6 +77,9 @@ class FreeFieldModel {
   [[nodiscard]] bool fits(const soil::GroundForces& forces) const;
   /// The velocity at the receivers for `forces` (InputError when it does not fit).
   [[nodiscard]] FreeFieldResult velocity(const soil::GroundForces& forces) const;
+  /// The same on `threads` workers (≤ 0: the hardware's); the same bits for
+  /// any number (each receiver is summed on one worker, sleepers in order).
+  [[nodiscard]] FreeFieldResult velocity(const soil::GroundForces& forces, int threads) const;
 
   [[nodiscard]] const Site& site() const noexcept { return site_; }
   [[nodiscard]] const std::vector<int>& sleepers() const noexcept { return sleepers_; }

@@ -1,0 +1,86 @@
+#pragma once
+// A study campaign (docs/study.md): the paper's §7 as one file. It names
+// configurations (a study file each, plus overrides), the number of rail
+// irregularity samples, whether to add a smooth-rail run, and optional sweeps
+// over any study key. read_plan() expands it into cases and loads and checks
+// every case's study up front, so that a bad file fails before anything runs
+// or is written, at the campaign file's key.
+//
+//   format = 1
+//   title = "…"
+//   seeds = 10                    irregularity samples per configuration
+//   smooth = true                 also a run of each configuration on a smooth rail
+//   reference = "A"               configuration the differences are taken against
+//   [[configuration]]
+//   name = "A"                    folder name and legend key
+//   label = "model A, Winkler"    legend text
+//   file = "A.toml"               a study file, relative to this file
+//   set = ["vehicle.model=A"]     overrides (the syntax of --set)
+//   [sweep]
+//   vehicle.speed_kmh = [200, 250, 300]   any study key, crossed with the seeds
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <railvib/study/study.hpp>
+
+namespace railvib::campaign {
+
+/// One configuration of the campaign file.
+struct Configuration {
+  std::string name;
+  std::string label;
+  std::filesystem::path file;
+  std::vector<std::string> overrides;
+  SourceLocation where;  ///< of its table in the campaign file
+};
+
+/// One swept study key and its values (as --set values, TOML syntax).
+struct Sweep {
+  std::string key;              ///< dotted study key, e.g. "vehicle.speed_kmh"
+  std::vector<std::string> values;  ///< e.g. "250", "\"clm\""
+  std::vector<double> numbers;  ///< the values when they are numbers (for plots), else empty
+  SourceLocation where;
+};
+
+/// What a case varies: the irregularity sample (seed), or the smooth rail.
+struct Sample {
+  bool smooth = false;
+  unsigned long long seed = 0;  ///< irregularity seed (unused when smooth)
+};
+
+/// One run: a configuration at one sweep point on one sample.
+struct Case {
+  std::size_t configuration = 0;  ///< index into Plan::configurations
+  std::size_t point = 0;          ///< index of the sweep point (0 without a sweep)
+  Sample sample;
+  std::string folder;             ///< relative output folder, e.g. "A", "A/seed_2", "A-speed_kmh_250/smooth"
+  std::shared_ptr<const Study> study;  ///< loaded and checked, sample applied
+};
+
+struct Plan {
+  std::filesystem::path file;
+  std::string title;
+  int seeds = 1;
+  bool smooth = true;
+  std::size_t reference = 0;
+  std::vector<Configuration> configurations;
+  std::vector<Sweep> sweeps;
+  /// Sweep points: the cartesian product of the sweeps' values, the first
+  /// sweep varying slowest; one empty point without a sweep.
+  std::vector<std::vector<std::size_t>> points;
+  std::vector<Case> cases;  ///< configuration-major, then point, then samples (smooth last)
+
+  /// Folder of a configuration at a sweep point ("A", "A-speed_kmh_250").
+  [[nodiscard]] std::string point_folder(std::size_t configuration, std::size_t point) const;
+  /// "speed_kmh = 250, …" for a point ("" without a sweep).
+  [[nodiscard]] std::string point_label(std::size_t point) const;
+};
+
+/// Reads a campaign file (or a plain study file: one configuration, named by
+/// its stem) and loads every case's study. Throws InputError naming the
+/// campaign file and key (a study's own error is carried in the message).
+[[nodiscard]] Plan read_plan(const std::filesystem::path& file, const std::vector<std::string>& overrides = {});
+
+}  // namespace railvib::campaign

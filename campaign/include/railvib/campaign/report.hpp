@@ -1,0 +1,35 @@
+#pragma once
+// The campaign's written results (docs/study.md), in `folder`:
+//   statistics.csv  metric,configuration,point,rail,n,mean,sd,min,max (metrics.hpp)
+//   summary.csv     one row per case: folder, configuration, sweep values, seed, metrics
+//   figures/        the paper's Figs 9, 13a, 13b, 14, 15–17 and 18 (and one
+//                   per swept number), each a CSV, its gnuplot script and the PNG
+//   report.md       parameters and assumptions, findings (paper beside
+//                   measured, with the spread over samples), statistics,
+//                   figures and stage timings; every number from this run.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <railvib/campaign/metrics.hpp>
+#include <railvib/campaign/run.hpp>
+
+namespace railvib::campaign {
+
+struct ReportOptions {
+  bool plots = true;  ///< run gnuplot (the CSV and scripts are written either way)
+  int threads = 0;    ///< gnuplot processes at once (≤ 0: the hardware's)
+  propagation::FreeFieldOptions free_field{};  ///< as run (for the parameter table)
+  /// Warnings (a figure gnuplot could not make) go here.
+  std::function<void(const std::string&)> warn{};
+};
+
+/// Writes every file above. `timings` are extra stage timings to list
+/// (e.g. reading the plan), in order before the run's own.
+void write_report(const Plan& plan, const CampaignResult& result, const std::filesystem::path& folder,
+                  const ReportOptions& options = {}, const std::vector<CampaignResult::Stage>& timings = {});
+
+/// The number format of report.md's tables (4 significant digits).
+[[nodiscard]] std::string report_number(double v);
+
+}  // namespace railvib::campaign

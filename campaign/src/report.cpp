@@ -1,0 +1,626 @@
+#include <railvib/campaign/report.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include <railvib/analysis/din4150.hpp>
+#include <railvib/analysis/third_octave.hpp>
+#include <railvib/campaign/spectral_peak.hpp>
+#include <railvib/core/parallel.hpp>
+#include <railvib/io/csv.hpp>
+#include <railvib/io/gnuplot.hpp>
+
+namespace railvib::campaign {
+
+namespace fs = std::filesystem;
+
+std::string report_number(double v) {
+  if (!std::isfinite(v)) return "–";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.4g", v);
+  return buf;
+}
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+struct Figure {
+  std::string name;   ///< file stem in figures/
+  std::string title;  ///< caption in report.md
+  std::string script;
+};
+
+std::string legend(const Plan& p, std::size_t ci) {
+  const auto& c = p.configurations[ci];
+  return c.label == c.name ? c.name : c.name + ": " + c.label;
+}
+
+std::string q(const std::string& s) { return io::gnuplot_quote(s); }
+
+// The case shown for a configuration in the figures: its first sample (at
+// the first sweep point), or its smooth run when asked.
+const Case* shown(const Plan& p, std::size_t ci, bool smooth) {
+  const Case* first = nullptr;
+  for (const auto& c : p.cases) {
+    if (c.configuration != ci || c.point != 0) continue;
+    if (!first) first = &c;
+    if (c.sample.smooth == smooth) return &c;
+  }
+  return first;
+}
+
+std::size_t index_of(const Plan& p, const Case* c) { return static_cast<std::size_t>(c - p.cases.data()); }
+
+const char* kHead =
+    "set terminal pngcairo size 1000,700 noenhanced font ',10'\nset datafile separator ','\nset grid\nset key top right\n";
+
+// Columns side by side, each from one configuration.
+void write_columns(const fs::path& file, const std::vector<std::string>& header, const std::vector<std::vector<double>>& columns) {
+  io::CsvWriter csv(file, header);
+  std::size_t n = 0;
+  for (const auto& c : columns) n = std::max(n, c.size());
+  std::vector<double> row(columns.size());
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t j = 0; j < columns.size(); ++j) row[j] = i < columns[j].size() ? columns[j][i] : NAN;
+    csv.row(row);
+  }
+  csv.close();
+}
+
+std::string plot_columns(const std::string& csv, std::size_t first_col, const std::vector<std::string>& titles,
+                         const std::string& expr = "") {
+  std::ostringstream gp;
+  gp << "plot ";
+  for (std::size_t j = 0; j < titles.size(); ++j) {
+    const std::size_t col = first_col + j;
+    gp << (j ? ", \\\n     " : "") << q(csv) << " skip 1 using 1:" << (expr.empty() ? std::to_string(col) : "(" + expr + "($" + std::to_string(col) + "))")
+       << " with lines lw 1.5 title " << q(titles[j]);
+  }
+  gp << "\n";
+  return gp.str();
+}
+
+std::vector<std::string> legends(const Plan& p) {
+  std::vector<std::string> l;
+  for (std::size_t i = 0; i < p.configurations.size(); ++i) l.push_back(legend(p, i));
+  return l;
+}
+
+Figure fig09(const Plan& p, const CampaignResult& r, const fs::path& dir) {
+  const std::size_t P = p.points.size();
+  std::vector<std::string> header{"frequency_hz"};
+  std::vector<std::vector<double>> cols{r.receptance[0].frequency_hz};
+  for (std::size_t i = 0; i < p.configurations.size(); ++i) {
+    const auto& rc = r.receptance[i * P];
+    std::vector<double> db, ph;
+    for (const auto& z : rc.receptance.direct_m_per_n) db.push_back(20 * std::log10(std::abs(z))), ph.push_back(180 / kPi * std::arg(z));
+    header.push_back(p.configurations[i].name + "_direct_db_re_1m_per_n");
+    cols.push_back(db);
+    header.push_back(p.configurations[i].name + "_direct_phase_deg");
+    cols.push_back(ph);
+  }
+  write_columns(dir / "fig09_receptance.csv", header, cols);
+  std::ostringstream gp;
+  gp << kHead << "set output 'fig09_receptance.png'\nset multiplot layout 2,1 title 'Direct track receptance (paper Fig. 9)'\n"
+     << "set ylabel 'receptance [dB re 1 m/N]'\nplot ";
+  for (std::size_t i = 0; i < p.configurations.size(); ++i)
+    gp << (i ? ", " : "") << "'fig09_receptance.csv' skip 1 using 1:" << 2 + 2 * i << " with lines lw 1.5 title " << q(legend(p, i));
+  gp << "\nset xlabel 'frequency [Hz]'\nset ylabel 'phase [deg]'\nset yrange [-180:180]\nset ytics 45\nplot ";
+  for (std::size_t i = 0; i < p.configurations.size(); ++i)
+    gp << (i ? ", " : "") << "'fig09_receptance.csv' skip 1 using 1:" << 3 + 2 * i << " with lines lw 1.5 title " << q(legend(p, i));
+  gp << "\nunset multiplot\n";
+  return {"fig09_receptance", "Direct receptance of each configuration's track (Fig. 9)", gp.str()};
+}
+
+Figure fig13a(const Plan& p, const CampaignResult& r, const fs::path& dir) {
+  std::vector<std::string> header{"sleeper"};
+  std::vector<std::vector<double>> cols(1);
+  const Case* c0 = shown(p, 0, true);
+  for (std::size_t s = 0; s < r.cases[index_of(p, c0)].distribution_n.size(); ++s) cols[0].push_back(static_cast<double>(s));
+  for (std::size_t i = 0; i < p.configurations.size(); ++i) {
+    header.push_back(p.configurations[i].name + "_ground_force_kn");
+    std::vector<double> kn;
+    for (double f : r.cases[index_of(p, shown(p, i, true))].distribution_n) kn.push_back(f / 1e3);
+    cols.push_back(kn);
+  }
+  write_columns(dir / "fig13a_load_distribution.csv", header, cols);
+  std::ostringstream gp;
+  gp << kHead << "set output 'fig13a_load_distribution.png'\n"
+     << "set title 'Ground force on each sleeper at the central peak, smooth rail (paper Fig. 13a)'\n"
+        "set xlabel 'sleeper index'\nset ylabel 'ground force [kN] (positive downward)'\n"
+     << plot_columns("fig13a_load_distribution.csv", 2, legends(p));
+  return {"fig13a_load_distribution", "Load distribution on the sleepers when the central one peaks (smooth rail; Fig. 13a)", gp.str()};
+}
+
+Figure fig13b(const Plan& p, const CampaignResult& r, const fs::path& dir) {
+  const auto& base = r.cases[index_of(p, shown(p, p.reference, false))];
+  std::vector<std::string> header{"time_s"};
+  std::vector<std::vector<double>> cols{base.time_s};
+  double peak = 0;
+  for (double f : base.central_force_n) peak = std::max(peak, std::abs(f));
+  for (std::size_t i = 0; i < p.configurations.size(); ++i) {
+    const auto& c = r.cases[index_of(p, shown(p, i, false))];
+    std::vector<double> kn, rel;
+    for (std::size_t k = 0; k < c.central_force_n.size(); ++k) {
+      kn.push_back(c.central_force_n[k] / 1e3);
+      rel.push_back(k < base.central_force_n.size() ? 100 * (c.central_force_n[k] - base.central_force_n[k]) / peak : NAN);
+    }
+    header.push_back(p.configurations[i].name + "_kn");
+    cols.push_back(kn);
+    header.push_back(p.configurations[i].name + "_minus_ref_percent_of_ref_peak");
+    cols.push_back(rel);
+  }
+  write_columns(dir / "fig13b_central_force.csv", header, cols);
+  std::ostringstream gp;
+  gp << kHead << "set output 'fig13b_central_force.png'\nset multiplot layout 2,1 title "
+     << q("Ground force under the central sleeper " + std::to_string(base.central_sleeper) + " (paper Fig. 13b), first sample") << "\n"
+     << "set ylabel 'ground force [kN] (positive downward)'\nplot ";
+  for (std::size_t i = 0; i < p.configurations.size(); ++i)
+    gp << (i ? ", " : "") << "'fig13b_central_force.csv' skip 1 using 1:" << 2 + 2 * i << " with lines lw 1.5 title " << q(legend(p, i));
+  gp << "\nset xlabel 'time [s]'\nset ylabel " << q("difference to " + p.configurations[p.reference].name + " [% of its peak]") << "\nplot ";
+  bool any = false;
+  for (std::size_t i = 0; i < p.configurations.size(); ++i) {
+    if (i == p.reference) continue;
+    gp << (any ? ", " : "") << "'fig13b_central_force.csv' skip 1 using 1:" << 3 + 2 * i << " with lines lw 1.5 title "
+       << q(p.configurations[i].name + " - " + p.configurations[p.reference].name);
+    any = true;
+  }
+  if (!any) gp << "0 notitle";
+  gp << "\nunset multiplot\n";
+  return {"fig13b_central_force", "Central ground force of each configuration and its difference to the reference (Fig. 13b)", gp.str()};
+}
+
+Figure fig14(const Plan& p, const CampaignResult& r, const fs::path& dir) {
+  const auto& base = r.cases[index_of(p, shown(p, p.reference, false))];
+  const auto& g = base.train;
+  const double f_max = g.axle_hz() > 0 ? std::min(0.45 / base.dt_s, 2.2 * g.axle_hz()) : 60.0;
+  std::vector<std::string> header{"frequency_hz"};
+  std::vector<std::vector<double>> cols(1);
+  for (std::size_t i = 0; i < p.configurations.size(); ++i) {
+    const auto& c = r.cases[index_of(p, shown(p, i, false))];
+    const auto s = padded_spectrum(c.central_force_n, c.dt_s);
+    std::vector<double> a;
+    for (std::size_t k = 0; k < s.bins() && s.frequency_hz(k) <= f_max; ++k) {
+      if (i == 0) cols[0].push_back(s.frequency_hz(k));
+      a.push_back(s.amplitude[k] / 1e3);
+    }
+    header.push_back(p.configurations[i].name + "_amplitude_kn");
+    cols.push_back(a);
+  }
+  write_columns(dir / "fig14_force_spectra.csv", header, cols);
+  std::ostringstream gp;
+  gp << kHead << "set output 'fig14_force_spectra.png'\n"
+     << "set title " << q("Spectrum of the central ground force (paper Fig. 14): f_c = v/b = " + report_number(g.carriage_hz()) +
+                          " Hz (dotted, harmonics), f_a = v/l_w = " + report_number(g.axle_hz()) +
+                          " Hz (dashed), odd multiples of f_a/2 (red, suppressed)") << "\n"
+     << "set xlabel 'frequency [Hz]'\nset ylabel 'amplitude [kN]'\nset xrange [0:" << f_max << "]\n";
+  if (g.carriage_hz() > 0) {
+    for (double f = g.carriage_hz(); f <= f_max; f += g.carriage_hz())
+      gp << "set arrow from " << f << ", graph 0 to " << f << ", graph 1 nohead dt 3 lc rgb 'gray50'\n";
+    gp << "set arrow from " << g.axle_hz() << ", graph 0 to " << g.axle_hz() << ", graph 1 nohead dt 2 lw 2 lc rgb 'black'\n";
+    for (double f : g.suppressed_hz(f_max)) gp << "set arrow from " << f << ", graph 0 to " << f << ", graph 0.15 nohead lw 2 lc rgb 'red'\n";
+  }
+  gp << plot_columns("fig14_force_spectra.csv", 2, legends(p));
+  return {"fig14_force_spectra", "Spectra of the central ground force, with f_c, f_a and the suppressed lines marked (Fig. 14)", gp.str()};
+}
+
+// Figs 15–17 at the nearest receiver.
+std::vector<Figure> fig15_17(const Plan& p, const CampaignResult& r, const fs::path& dir) {
+  std::vector<Figure> out;
+  const auto& base = r.cases[index_of(p, shown(p, p.reference, false))];
+  if (base.receivers_m.empty()) return out;
+  const std::string d = io::format_number(base.receivers_m.front());
+  std::vector<std::string> hv{"time_s"}, hk{"time_s"}, hs{"frequency_hz"}, hb{"centre_hz"};
+  std::vector<std::vector<double>> cv{base.time_s}, ck{base.time_s}, cs(1), cb(1);
+  const double f_max = std::min(100.0, 0.45 / base.dt_s);
+  for (std::size_t i = 0; i < p.configurations.size(); ++i) {
+    const auto& c = r.cases[index_of(p, shown(p, i, false))];
+    if (c.velocity_m_s.empty()) continue;
+    std::vector<double> mm;
+    for (double v : c.velocity_m_s.front()) mm.push_back(v * 1e3);
+    hv.push_back(p.configurations[i].name + "_mm_s");
+    cv.push_back(mm);
+    const auto kb = analysis::din4150_kb(mm, c.dt_s);
+    hk.push_back(p.configurations[i].name + "_kb_f");
+    ck.push_back(kb.kb_f);
+    analysis::SpectrumOptions so;
+    const auto s = analysis::spectrum(mm, c.dt_s, so);
+    std::vector<double> a;
+    for (std::size_t k = 0; k < s.bins() && s.frequency_hz(k) <= f_max; ++k) {
+      if (cs[0].size() < k + 1) cs[0].push_back(s.frequency_hz(k));
+      a.push_back(s.amplitude[k]);
+    }
+    hs.push_back(p.configurations[i].name + "_amplitude_mm_s");
+    cs.push_back(a);
+    try {
+      const auto bands = analysis::third_octave_bands(std::max(2.0, 1.0 / s.duration_s() * 5), std::min(80.0, f_max));
+      const auto lv = analysis::third_octave_from_spectrum(s, bands, 1e-6);
+      if (cb[0].empty())
+        for (const auto& b : lv.bands) cb[0].push_back(b.centre_hz);
+      hb.push_back(p.configurations[i].name + "_level_db_re_1e-9_m_s");
+      cb.push_back(lv.level_db);
+    } catch (const InputError&) {
+      // Too short a record for the bands: the figure shows the spectrum only.
+    }
+  }
+  write_columns(dir / "fig15_velocity.csv", hv, cv);
+  write_columns(dir / "fig16_kb.csv", hk, ck);
+  write_columns(dir / "fig17_velocity_spectrum.csv", hs, cs);
+  std::vector<std::string> names;
+  for (std::size_t i = 0; i + 1 < hv.size(); ++i) names.push_back(hv[i + 1].substr(0, hv[i + 1].size() - 5));
+  std::vector<std::string> leg;
+  for (std::size_t i = 0; i < p.configurations.size(); ++i)
+    if (!r.cases[index_of(p, shown(p, i, false))].velocity_m_s.empty()) leg.push_back(legend(p, i));
+  std::ostringstream a;
+  a << kHead << "set output 'fig15_velocity.png'\nset title " << q("Vertical ground velocity at " + d + " m (paper Fig. 15)")
+    << "\nset xlabel 'time [s]'\nset ylabel 'velocity [mm/s] (upward)'\n" << plot_columns("fig15_velocity.csv", 2, leg);
+  out.push_back({"fig15_velocity", "Ground velocity at " + d + " m (Fig. 15)", a.str()});
+  std::ostringstream b;
+  b << kHead << "set output 'fig16_kb.png'\nset title " << q("DIN 4150-2 KB_F(t) at " + d + " m (paper Fig. 16)")
+    << "\nset xlabel 'time [s]'\nset ylabel 'KB_F [-]'\n" << plot_columns("fig16_kb.csv", 2, leg);
+  out.push_back({"fig16_kb", "KB_F(t) at " + d + " m (Fig. 16)", b.str()});
+  std::ostringstream c;
+  c << kHead << "set output 'fig17_velocity_spectrum.png'\nset multiplot layout 2,1 title "
+    << q("Ground velocity spectrum at " + d + " m and its 1/3-octave bands (paper Fig. 17)") << "\n"
+    << "set xlabel 'frequency [Hz]'\nset ylabel 'amplitude [mm/s]'\n" << plot_columns("fig17_velocity_spectrum.csv", 2, leg);
+  if (cb.size() > 1) {
+    write_columns(dir / "fig17_third_octave.csv", hb, cb);
+    c << "set logscale x\nset ylabel 'level [dB re 1e-9 m/s]'\nset style data linespoints\n"
+      << plot_columns("fig17_third_octave.csv", 2, leg);
+  }
+  c << "unset multiplot\n";
+  out.push_back({"fig17_velocity_spectrum", "Velocity spectrum and 1/3-octave band levels at " + d + " m (Fig. 17)", c.str()});
+  return out;
+}
+
+Figure fig18(const Plan& p, const std::vector<MetricRow>& rows, const CampaignResult& r, const fs::path& dir) {
+  const auto& base = r.cases[index_of(p, shown(p, p.reference, false))];
+  std::vector<std::string> header{"receiver_m"};
+  std::vector<std::vector<double>> cols{base.receivers_m};
+  std::ostringstream fits;
+  std::vector<std::string> plots;
+  for (std::size_t i = 0; i < p.configurations.size(); ++i) {
+    const auto& name = p.configurations[i].name;
+    std::vector<double> pm, ps, km, ks;
+    for (double d : base.receivers_m) {
+      const auto* a = find_metric(rows, "ppv_" + io::format_number(d) + "m_m_s", name, 0);
+      const auto* b = find_metric(rows, "kb_fmax_" + io::format_number(d) + "m", name, 0);
+      pm.push_back(a ? a->summary.mean * 1e3 : NAN), ps.push_back(a ? a->summary.sd * 1e3 : NAN);
+      km.push_back(b ? b->summary.mean : NAN), ks.push_back(b ? b->summary.sd : NAN);
+    }
+    const std::size_t col = cols.size() + 1;
+    for (auto [h, v] : {std::pair{"_ppv_mean_mm_s", &pm}, std::pair{"_ppv_sd_mm_s", &ps}, std::pair{"_kb_fmax_mean", &km},
+                        std::pair{"_kb_fmax_sd", &ks}}) {
+      header.push_back(name + h);
+      cols.push_back(*v);
+    }
+    const auto* n_ppv = find_metric(rows, "ppv_exponent", name, 0);
+    const auto* n_kb = find_metric(rows, "kb_exponent", name, 0);
+    std::string lp = legend(p, i) + ", PPV", lk = legend(p, i) + ", KB_Fmax";
+    if (n_ppv) lp += " ~ d^-" + report_number(n_ppv->summary.mean);
+    if (n_kb) lk += " ~ d^-" + report_number(n_kb->summary.mean);
+    plots.push_back("'fig18_attenuation.csv' skip 1 using 1:" + std::to_string(col) + ":" + std::to_string(col + 1) +
+                    " with yerrorlines lw 1.5 pt 7 lc " + std::to_string(i + 1) + " title " + q(lp));
+    plots.push_back("'fig18_attenuation.csv' skip 1 using 1:" + std::to_string(col + 2) + ":" + std::to_string(col + 3) +
+                    " with yerrorlines lw 1.5 pt 5 dt 2 lc " + std::to_string(i + 1) + " title " + q(lk));
+  }
+  write_columns(dir / "fig18_attenuation.csv", header, cols);
+  std::ostringstream gp;
+  gp << kHead << "set output 'fig18_attenuation.png'\nset title 'PPV [mm/s] and KB_Fmax against distance, mean and sd over samples, "
+                 "power-law fits (paper Fig. 18)'\nset logscale xy\nset xlabel 'distance from the track [m]'\n"
+                 "set ylabel 'PPV [mm/s], KB_Fmax [-]'\nset key outside right\nset terminal pngcairo size 1200,700 noenhanced font ',10'\n"
+                 "set output 'fig18_attenuation.png'\nplot ";
+  for (std::size_t i = 0; i < plots.size(); ++i) gp << (i ? ", \\\n     " : "") << plots[i];
+  gp << "\n";
+  return {"fig18_attenuation", "PPV and KB_Fmax against distance with their fits (Fig. 18)", gp.str()};
+}
+
+// One figure per numeric sweep: the metric's mean ± sd over samples against the swept value.
+std::vector<Figure> sweep_figures(const Plan& p, const std::vector<MetricRow>& rows, const CampaignResult& r, const fs::path& dir) {
+  std::vector<Figure> out;
+  if (p.sweeps.empty() || p.sweeps.front().numbers.empty()) return out;
+  const auto& sw = p.sweeps.front();
+  std::vector<std::string> metrics{"central_peak_n", "nominal_peak_n"};
+  const auto& c0 = r.cases.front();
+  if (!c0.receivers_m.empty()) {
+    metrics.push_back("ppv_" + io::format_number(c0.receivers_m.front()) + "m_m_s");
+    metrics.push_back("kb_fmax_" + io::format_number(c0.receivers_m.front()) + "m");
+  }
+  for (const auto& m : metrics) {
+    std::vector<std::string> header{sw.key};
+    std::vector<std::vector<double>> cols(1);
+    std::vector<std::size_t> points;
+    for (std::size_t pi = 0; pi < p.points.size(); ++pi) {
+      bool rest_first = true;
+      for (std::size_t k = 1; k < p.sweeps.size(); ++k) rest_first = rest_first && p.points[pi][k] == 0;
+      if (!rest_first) continue;
+      points.push_back(pi);
+      cols[0].push_back(sw.numbers[p.points[pi][0]]);
+    }
+    std::ostringstream plot;
+    for (std::size_t i = 0; i < p.configurations.size(); ++i) {
+      for (bool smooth : {false, true}) {
+        std::vector<double> mean, sd;
+        bool any = false;
+        for (std::size_t pi : points) {
+          const auto* row = find_metric(rows, m, p.configurations[i].name, pi, smooth);
+          mean.push_back(row ? row->summary.mean : NAN), sd.push_back(row ? row->summary.sd : NAN);
+          any = any || row;
+        }
+        if (!any) continue;
+        const std::string tag = p.configurations[i].name + (smooth ? "_smooth" : "");
+        header.push_back(tag + "_mean"), header.push_back(tag + "_sd");
+        cols.push_back(mean), cols.push_back(sd);
+        plot << (plot.tellp() > 0 ? ", \\\n     " : "") << "'sweep_" << m << ".csv' skip 1 using 1:" << cols.size() - 1 << ":" << cols.size()
+             << " with yerrorlines lw 1.5 " << (smooth ? "dt 2 " : "") << "title " << q(legend(p, i) + (smooth ? " (smooth rail)" : ""));
+      }
+    }
+    write_columns(dir / ("sweep_" + m + ".csv"), header, cols);
+    std::ostringstream gp;
+    gp << kHead << "set output 'sweep_" << m << ".png'\nset title " << q(m + " against " + sw.key + " (mean and sd over samples)")
+       << "\nset xlabel " << q(sw.key) << "\nset ylabel " << q(m) << "\nplot " << plot.str() << "\n";
+    out.push_back({"sweep_" + m, m + " against " + sw.key, gp.str()});
+  }
+  return out;
+}
+
+// A table whose first cells are text: CsvWriter takes one text cell only.
+class MixedCsv {
+ public:
+  MixedCsv(const fs::path& file, const std::vector<std::string>& header) : file_(file), out_(file) {
+    for (std::size_t i = 0; i < header.size(); ++i) out_ << (i ? "," : "") << header[i];
+    out_ << "\n";
+  }
+  void row(const std::vector<std::string>& text, const std::vector<double>& values) {
+    for (std::size_t i = 0; i < text.size(); ++i) out_ << (i ? "," : "") << text[i];
+    for (double v : values) out_ << ',' << io::format_number(v);
+    out_ << '\n';
+  }
+  void close() {
+    out_.close();
+    if (!out_) throw InputError({file_.string(), 0, 0}, "", "writing this file failed (disk full?)");
+  }
+
+ private:
+  fs::path file_;
+  std::ofstream out_;
+};
+
+void write_statistics(const fs::path& file, const std::vector<MetricRow>& rows) {
+  MixedCsv csv(file, {"metric", "configuration", "point", "rail", "n", "mean", "sd", "min", "max"});
+  for (const auto& r : rows) {
+    csv.row({r.metric, r.configuration, std::to_string(r.point), r.smooth ? "smooth" : "irregular"},
+            {static_cast<double>(r.summary.n), r.summary.mean, r.summary.sd, r.summary.min, r.summary.max});
+  }
+  csv.close();
+}
+
+void write_summary(const fs::path& file, const Plan& p, const CampaignResult& r) {
+  std::vector<std::string> header{"case", "configuration"};
+  for (const auto& s : p.sweeps) header.push_back(s.key);
+  header.push_back("rail"), header.push_back("seed");
+  // The metric names of the widest case (every case of a campaign has the same receivers).
+  std::vector<std::string> names;
+  for (const auto& c : r.cases) {
+    const auto m = case_metrics(c);
+    if (m.size() > names.size()) {
+      names.clear();
+      for (const auto& x : m) names.push_back(x.first);
+    }
+  }
+  header.insert(header.end(), names.begin(), names.end());
+  MixedCsv csv(file, header);
+  for (std::size_t i = 0; i < p.cases.size(); ++i) {
+    const auto& k = p.cases[i];
+    std::vector<std::string> text{k.folder, p.configurations[k.configuration].name};
+    for (std::size_t s = 0; s < p.sweeps.size(); ++s) {
+      std::string v = p.sweeps[s].values[p.points[k.point][s]];
+      if (!v.empty() && v.front() == '"') v = v.substr(1, v.size() - 2);
+      text.push_back(v);
+    }
+    text.push_back(k.sample.smooth ? "smooth" : "irregular");
+    std::vector<double> values{k.sample.smooth ? NAN : static_cast<double>(k.sample.seed)};
+    const auto m = case_metrics(r.cases[i]);
+    for (const auto& n : names) {
+      double v = NAN;
+      for (const auto& x : m)
+        if (x.first == n) v = x.second;
+      values.push_back(v);
+    }
+    csv.row(text, values);
+  }
+  csv.close();
+}
+
+std::string spread(const MetricRow* r, double scale = 1) {
+  if (!r || r->summary.n == 0) return "–";
+  const auto& s = r->summary;
+  if (s.n == 1) return report_number(s.mean * scale) + " (one run)";
+  return report_number(s.mean * scale) + " ± " + report_number(s.sd * scale) + " [" + report_number(s.min * scale) + ", " +
+         report_number(s.max * scale) + "], n = " + std::to_string(s.n);
+}
+
+void parameter_table(std::ostream& md, const Plan& p, const ReportOptions& o) {
+  md << "## Parameters and assumptions\n\n| parameter | unit |";
+  for (const auto& c : p.configurations) md << " " << c.name << " |";
+  md << " source |\n|---|---|";
+  for (std::size_t i = 0; i < p.configurations.size(); ++i) md << "---|";
+  md << "---|\n";
+  std::vector<const Study*> st;
+  for (std::size_t i = 0; i < p.configurations.size(); ++i) st.push_back(shown(p, i, false)->study.get());
+  auto row = [&](const std::string& name, const std::string& unit, auto&& value, const std::string& source) {
+    md << "| " << name << " | " << unit << " |";
+    for (const auto* s : st) md << " " << value(*s) << " |";
+    md << " " << source << " |\n";
+  };
+  auto num = [](double v) { return io::format_number(v); };
+  std::string blanks;  // the cells after a row's first configuration column
+  for (std::size_t i = 1; i < p.configurations.size(); ++i) blanks += " |";
+  row("study file", "", [&](const Study& s) { return s.file().filename().string(); }, "campaign");
+  row("sleepers (spacing)", "m", [&](const Study& s) { return s.track ? std::to_string(s.track->sleepers) + " (" + num(s.track->spacing_m) + ")" : "–"; }, "paper Table 3");
+  row("transition sleepers each end", "", [&](const Study& s) { return s.track ? std::to_string(s.track->transition_sleepers) : "–"; }, "assumed (docs/track-model.md)");
+  row("nominal sleepers", "", [&](const Study& s) {
+    if (!s.track) return std::string("–");
+    const auto [a, b] = nominal_sleepers(*s.track);
+    return std::to_string(a) + "–" + std::to_string(b);
+  }, "2 transition lengths clear of the ends");
+  row("rail E, I, rho, A", "Pa, m⁴, kg/m³, m²", [&](const Study& s) {
+    return s.track ? num(s.track->rail.E_pa) + ", " + num(s.track->rail.I_m4) + ", " + num(s.track->rail.rho_kg_m3) + ", " + num(s.track->rail.A_m2) : "–";
+  }, "paper Table 3");
+  row("railpad k, c", "N/m, N s/m", [&](const Study& s) { return s.track ? num(s.track->railpad.k_n_m) + ", " + num(s.track->railpad.c_ns_m) : "–"; }, "paper Table 3");
+  row("ballast k, c", "N/m, N s/m", [&](const Study& s) { return s.track ? num(s.track->ballast.k_n_m) + ", " + num(s.track->ballast.c_ns_m) : "–"; }, "paper Table 3");
+  row("sleeper mass; footprint", "kg; m", [&](const Study& s) {
+    return s.track ? num(s.track->sleeper_mass_kg) + "; " + num(s.track->sleeper_length_m) + " × " + num(s.track->sleeper_width_m) : "–";
+  }, "paper Table 3; footprint assumed");
+  row("foundation", "", [&](const Study& s) {
+    if (!s.foundation) return std::string("–");
+    std::string t = s.foundation->model;
+    for (const auto& [k, e] : s.foundation->parameters.entries()) {
+      if (const auto* d = std::get_if<double>(&e.value)) t += ", " + k + " = " + num(*d);
+      else if (const auto* n = std::get_if<std::int64_t>(&e.value)) t += ", " + k + " = " + std::to_string(*n);
+    }
+    return t;
+  }, "paper Table 3 (Winkler: the CLM without coupling, assumed)");
+  row("vehicle model; speed", "km/h", [&](const Study& s) {
+    return s.vehicle ? std::string(s.vehicle->model == vehicle::ModelKind::A ? "A (bounce only)" : "C (bounce + pitch)") + "; " + num(s.vehicle->speed_m_s * 3.6) : "–";
+  }, "paper §7");
+  row("composition", "", [&](const Study& s) { return s.vehicle ? (s.vehicle->preset.empty() ? std::string("from the study") : s.vehicle->preset) + ", " + std::to_string(s.vehicle->composition.bogies.size()) + " bogies" : "–"; }, "paper Tables 1–2");
+  row("Hertz constant (one wheel); wheel radius", "N/m^1.5; m", [&](const Study& s) { return s.vehicle ? num(s.vehicle->hertz_constant_n_m1_5) + "; " + num(s.vehicle->wheel_radius_m) : "–"; }, "assumed (not in the paper)");
+  row("irregularity", "", [&](const Study& s) {
+    if (!s.irregularity) return std::string("none");
+    const auto& i = *s.irregularity;
+    if (i.kind != irregularity::IrregularityConfig::Kind::fra) return std::string("profile or none");
+    return "FRA class " + std::to_string(i.fra_class) + ", λ " + num(i.wavelength_min_m) + "–" + num(i.wavelength_max_m) + " m, " +
+           std::to_string(i.components) + " components";
+  }, "paper §7.2.1 (FRA 6); band and components assumed");
+  md << "| irregularity samples | | " << p.seeds << " seeds each, from the study's seed" << std::string(p.configurations.size() > 1 ? " (paired across configurations)" : "")
+     << (p.smooth ? "; plus a smooth-rail run" : "") << " |" << blanks << " campaign |\n";
+  row("integrator; dt; output dt", "s", [&](const Study& s) {
+    return s.simulation ? s.simulation->integrator + "; " + num(s.simulation->options.dt_s) + "; " + num(s.simulation->options.output_dt_s) : "–";
+  }, "paper: Newmark-1/4");
+  row("soil layers (h, E, ν, ρ, β)", "m, Pa, -, kg/m³, -", [&](const Study& s) {
+    if (!s.soil) return std::string("–");
+    std::string t;
+    for (const auto& l : s.soil->layers)
+      t += (t.empty() ? "" : "; ") + (l.thickness_m > 0 ? num(l.thickness_m) : std::string("∞")) + ", " + num(l.E_pa) + ", " + num(l.nu) + ", " + num(l.rho_kg_m3) + ", " + num(l.damping);
+    return t;
+  }, "paper Table 3; damping β assumed (not in the paper)");
+  row("receivers", "m", [&](const Study& s) {
+    std::string t;
+    if (s.soil)
+      for (double d : s.soil->receivers_m) t += (t.empty() ? "" : ", ") + num(d);
+    return t.empty() ? std::string("–") : t;
+  }, "paper Fig. 18");
+  md << "| free field f_max; impulse length T_h | Hz; s | " << num(o.free_field.f_max_hz) << "; " << num(o.free_field.impulse_s)
+     << " |" << blanks << " assumed (propagation/free_field.hpp) |\n\n";
+}
+
+void findings_table(std::ostream& md, const Plan& p, const std::vector<MetricRow>& rows, const CampaignResult& r) {
+  const std::size_t main = p.configurations.size() - 1;
+  const std::string mn = p.configurations[main].name, ref = p.configurations[p.reference].name;
+  const auto& c = r.cases[index_of(p, shown(p, main, false))];
+  md << "## Findings: paper beside this run\n\n"
+        "Measured: mean ± sd [min, max] over the irregularity samples (n), at the first sweep point; "
+        "\"smooth\" is the smooth-rail run. Differences are paired by seed.\n\n"
+        "| finding | paper | expected here | measured | smooth rail |\n|---|---|---|---|---|\n";
+  const auto& g = c.train;
+  md << "| carriage passage frequency f_c (" << mn << ") | ≈ 4.5 Hz | v/b = " << report_number(g.carriage_hz()) << " Hz | "
+     << spread(find_metric(rows, "carriage_peak_hz", mn, 0)) << " Hz | " << spread(find_metric(rows, "carriage_peak_hz", mn, 0, true)) << " Hz |\n";
+  const double nearest = g.carriage_hz() > 0 ? std::round(g.axle_hz() / g.carriage_hz()) * g.carriage_hz() : NAN;
+  md << "| axle passage frequency f_a: the f_c line nearest it (" << mn << ") | ≈ 27.8 Hz | v/l_w = " << report_number(g.axle_hz())
+     << " Hz; nearest f_c line " << report_number(nearest) << " Hz | "
+     << spread(find_metric(rows, "axle_peak_hz", mn, 0)) << " Hz | " << spread(find_metric(rows, "axle_peak_hz", mn, 0, true)) << " Hz |\n";
+  md << "| amplitude at f_a/2 over the largest f_c line (" << mn << ") | suppressed | 0 (quasi-static) | "
+     << spread(find_metric(rows, "half_axle_suppression", mn, 0)) << " | " << spread(find_metric(rows, "half_axle_suppression", mn, 0, true)) << " |\n";
+  for (std::size_t i = 0; i < p.configurations.size(); ++i) {
+    if (i == p.reference) continue;
+    const std::string d = p.configurations[i].name + "-" + ref;
+    const char* paper = i == main ? "> 5 %" : "≈ 2 %";
+    md << "| " << d << ", peak ground force, central sleeper | " << paper << " | | " << spread(find_metric(rows, "diff_central_peak_percent", d, 0))
+       << " % | " << spread(find_metric(rows, "diff_central_peak_percent", d, 0, true)) << " % |\n";
+    md << "| " << d << ", peak ground force, each nominal sleeper | " << paper << " | | " << spread(find_metric(rows, "diff_sleeper_peak_percent", d, 0))
+       << " % | " << spread(find_metric(rows, "diff_sleeper_peak_percent", d, 0, true)) << " % |\n";
+  }
+  if (!c.receivers_m.empty()) {
+    const std::string d = io::format_number(c.receivers_m.front());
+    std::string expected;
+    const auto* st = shown(p, main, false)->study.get();
+    if (st->soil && st->soil->layers.size() > 1) {
+      const auto& l = st->soil->layers.front();
+      expected = "c_P/4d = " + report_number(l.pressure_speed_m_s() / (4 * l.thickness_m)) + " Hz";
+    }
+    md << "| peak of the ground velocity spectrum at " << d << " m (" << mn << ") | ≈ 26 Hz | " << expected << " | "
+       << spread(find_metric(rows, "velocity_peak_" + d + "m_hz", mn, 0)) << " Hz | "
+       << spread(find_metric(rows, "velocity_peak_" + d + "m_hz", mn, 0, true)) << " Hz |\n";
+    const auto* se_p = find_metric(rows, "ppv_exponent_se", mn, 0);
+    const auto* se_k = find_metric(rows, "kb_exponent_se", mn, 0);
+    md << "| attenuation PPV ∝ d^-n (" << mn << ") | n ≈ 0.7 | | " << spread(find_metric(rows, "ppv_exponent", mn, 0))
+       << (se_p ? ", fit se " + report_number(se_p->summary.mean) : "") << " | " << spread(find_metric(rows, "ppv_exponent", mn, 0, true)) << " |\n";
+    md << "| attenuation KB_Fmax ∝ d^-n (" << mn << ") | n ≈ 0.5 | | " << spread(find_metric(rows, "kb_exponent", mn, 0))
+       << (se_k ? ", fit se " + report_number(se_k->summary.mean) : "") << " | " << spread(find_metric(rows, "kb_exponent", mn, 0, true)) << " |\n";
+  }
+  md << "\n";
+}
+
+}  // namespace
+
+void write_report(const Plan& p, const CampaignResult& r, const fs::path& folder, const ReportOptions& o,
+                  const std::vector<CampaignResult::Stage>& timings) {
+  const auto rows = campaign_metrics(p, r);
+  write_statistics(folder / "statistics.csv", rows);
+  write_summary(folder / "summary.csv", p, r);
+  const fs::path figs = folder / "figures";
+  fs::create_directories(figs);
+  std::vector<Figure> figures{fig09(p, r, figs), fig13a(p, r, figs), fig13b(p, r, figs), fig14(p, r, figs)};
+  for (auto& f : fig15_17(p, r, figs)) figures.push_back(std::move(f));
+  if (!r.cases.front().receivers_m.empty()) figures.push_back(fig18(p, rows, r, figs));
+  for (auto& f : sweep_figures(p, rows, r, figs)) figures.push_back(std::move(f));
+  for (const auto& f : figures) {
+    std::ofstream gp(figs / (f.name + ".gp"));
+    gp << f.script;
+  }
+  std::vector<std::string> failed(figures.size());
+  if (o.plots) {
+    parallel_for(figures.size(), worker_count(o.threads, figures.size()), Schedule::interleaved, [&](std::size_t i, int) {
+      std::string why;
+      if (!io::run_gnuplot(figs / (figures[i].name + ".gp"), figs, why)) failed[i] = why;
+    });
+  }
+
+  std::ofstream md(folder / "report.md");
+  md << "# " << p.title << "\n\nGenerated by `railvib study " << p.file.filename().string() << "`: " << p.configurations.size()
+     << " configuration(s) × " << p.points.size() << " sweep point(s), " << p.cases.size()
+     << " runs in all. Every number below is computed from this run's own data (statistics.csv, summary.csv, the CSV files of each case).\n\n";
+  md << "Configurations: ";
+  for (std::size_t i = 0; i < p.configurations.size(); ++i) md << (i ? "; " : "") << "**" << legend(p, i) << "** (`" << p.configurations[i].name << "/`)";
+  md << ". Differences are taken against " << p.configurations[p.reference].name << ".\n\n";
+  findings_table(md, p, rows, r);
+  parameter_table(md, p, o);
+  md << "## Statistics (first sweep point)\n\n| metric | configuration | rail | n | mean | sd | min | max |\n|---|---|---|---|---|---|---|---|\n";
+  for (const auto& row : rows) {
+    if (row.point != 0) continue;
+    md << "| " << row.metric << " | " << row.configuration << " | " << (row.smooth ? "smooth" : "irregular") << " | " << row.summary.n << " | "
+       << report_number(row.summary.mean) << " | " << report_number(row.summary.sd) << " | " << report_number(row.summary.min) << " | "
+       << report_number(row.summary.max) << " |\n";
+  }
+  md << "\nAll points and metrics: [statistics.csv](statistics.csv); one row per run: [summary.csv](summary.csv).\n\n## Figures\n\n";
+  for (std::size_t i = 0; i < figures.size(); ++i) {
+    const auto& f = figures[i];
+    md << "### " << f.title << "\n\n";
+    if (o.plots && failed[i].empty()) md << "![" << f.title << "](figures/" << f.name << ".png)\n\n";
+    else md << "(no PNG: " << (o.plots ? failed[i] : std::string("plots off")) << "; script figures/" << f.name << ".gp)\n\n";
+    md << "Data: [figures/" << f.name << ".csv](figures/" << f.name << ".csv)\n\n";
+    if (!failed[i].empty() && o.warn) o.warn(f.name + ".png not made: " + failed[i]);
+  }
+  md << "## Stage timings\n\n| stage | wall time [s] |\n|---|---|\n";
+  for (const auto& s : timings) md << "| " << s.name << " | " << report_number(s.seconds) << " |\n";
+  for (const auto& s : r.stages) md << "| " << s.name << " | " << report_number(s.seconds) << " |\n";
+  md << "\nSoil transfer-function sets built: " << r.free_field_models << " (shared by every run on the same site and record shape).\n";
+  if (!md) throw InputError({(folder / "report.md").string(), 0, 0}, "", "cannot write this file");
+}
+
+}  // namespace railvib::campaign
