@@ -277,6 +277,12 @@ std::vector<Figure> fig15_17(const Plan& p, const CampaignResult& r, const fs::p
   return out;
 }
 
+// The row over the irregularity samples at the first point, or the smooth run's when there are none.
+const MetricRow* sampled_or_smooth(const std::vector<MetricRow>& rows, const std::string& metric, const std::string& c) {
+  const auto* r = find_metric(rows, metric, c, 0, false);
+  return r ? r : find_metric(rows, metric, c, 0, true);
+}
+
 Figure fig18(const Plan& p, const std::vector<MetricRow>& rows, const CampaignResult& r, const fs::path& dir) {
   const auto& base = r.cases[index_of(p, shown(p, p.reference, false))];
   std::vector<std::string> header{"receiver_m"};
@@ -287,8 +293,8 @@ Figure fig18(const Plan& p, const std::vector<MetricRow>& rows, const CampaignRe
     const auto& name = p.configurations[i].name;
     std::vector<double> pm, ps, km, ks;
     for (double d : base.receivers_m) {
-      const auto* a = find_metric(rows, "ppv_" + io::format_number(d) + "m_m_s", name, 0);
-      const auto* b = find_metric(rows, "kb_fmax_" + io::format_number(d) + "m", name, 0);
+      const auto* a = sampled_or_smooth(rows, "ppv_" + io::format_number(d) + "m_m_s", name);
+      const auto* b = sampled_or_smooth(rows, "kb_fmax_" + io::format_number(d) + "m", name);
       pm.push_back(a ? a->summary.mean * 1e3 : NAN), ps.push_back(a ? a->summary.sd * 1e3 : NAN);
       km.push_back(b ? b->summary.mean : NAN), ks.push_back(b ? b->summary.sd : NAN);
     }
@@ -298,8 +304,8 @@ Figure fig18(const Plan& p, const std::vector<MetricRow>& rows, const CampaignRe
       header.push_back(name + h);
       cols.push_back(*v);
     }
-    const auto* n_ppv = find_metric(rows, "ppv_exponent", name, 0);
-    const auto* n_kb = find_metric(rows, "kb_exponent", name, 0);
+    const auto* n_ppv = sampled_or_smooth(rows, "ppv_exponent", name);
+    const auto* n_kb = sampled_or_smooth(rows, "kb_exponent", name);
     std::string lp = legend(p, i) + ", PPV", lk = legend(p, i) + ", KB_Fmax";
     if (n_ppv) lp += " ~ d^-" + report_number(n_ppv->summary.mean);
     if (n_kb) lk += " ~ d^-" + report_number(n_kb->summary.mean);

@@ -1,0 +1,236 @@
+// `railvib study`: a short campaign end to end (docs/study.md), checked
+// against the train's geometry, against a recomputation from the CSV files
+// it wrote, and for the same bits whatever the thread count; bad campaign
+// files; a speed sweep on a smooth rail.
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <numbers>
+
+#include <catch2/catch.hpp>
+
+#include <railvib/campaign/report.hpp>
+#include <railvib/io/csv.hpp>
+
+#include "study_campaign/short_study.hpp"
+#include "support/cli_runner.hpp"
+
+namespace fs = std::filesystem;
+using namespace railvib;
+using namespace railvib::testing;
+
+namespace {
+
+struct Stats {
+  io::CsvTable t;
+  explicit Stats(const fs::path& file) : t(io::read_csv(file, {"metric", "configuration", "rail"})) {}
+  // mean, sd, min, max, n of a row
+  std::array<double, 5> row(const std::string& metric, const std::string& configuration, const std::string& rail, double point = 0) const {
+    const auto& m = t.text[t.index("metric")];
+    const auto& c = t.text[t.index("configuration")];
+    const auto& r = t.text[t.index("rail")];
+    for (std::size_t i = 0; i < t.rows(); ++i) {
+      if (m[i] == metric && c[i] == configuration && r[i] == rail && t.column("point")[i] == point) {
+        return {t.column("mean")[i], t.column("sd")[i], t.column("min")[i], t.column("max")[i], t.column("n")[i]};
+      }
+    }
+    FAIL("no row " << metric << " " << configuration << " " << rail);
+    return {};
+  }
+};
+
+double column_max(const fs::path& file, const std::string& column) {
+  const auto t = io::read_csv(file);
+  const auto& c = t.column(column);
+  return *std::max_element(c.begin(), c.end());
+}
+
+double mean(const std::vector<double>& x) {
+  double s = 0;
+  for (double v : x) s += v;
+  return s / static_cast<double>(x.size());
+}
+
+double sample_sd(const std::vector<double>& x) {
+  const double m = mean(x);
+  double s = 0;
+  for (double v : x) s += (v - m) * (v - m);
+  return std::sqrt(s / static_cast<double>(x.size() - 1));
+}
+
+}  // namespace
+
+// The short campaign run once (Catch runs a test case again for each
+// section): on one thread, and on three.
+struct ShortRun {
+  ScratchDir dir{"study-e2e"};
+  CliResult one, three;
+  ShortRun() {
+    const auto study = write_short_campaign(dir.path);
+    ::setenv("RAILVIB_THREADS", "1", 1);
+    one = run_cli("study '" + study.string() + "' -o '" + (dir.path / "one").string() + "'" + kShortOptions, dir);
+    ::unsetenv("RAILVIB_THREADS");
+    three = run_cli("study '" + study.string() + "' -o '" + (dir.path / "three").string() + "' --threads 3" + kShortOptions, dir);
+  }
+};
+
+const ShortRun& short_run() {
+  static const ShortRun run;
+  return run;
+}
+
+TEST_CASE("a short campaign: spectral lines of the train, statistics recomputed from its CSV files, same bits on any thread count") {
+  const auto& run = short_run();
+  INFO(run.one.err << run.three.err);
+  REQUIRE(run.one.exit_code == 0);
+  REQUIRE(run.three.exit_code == 0);
+  const fs::path out = run.dir.path / "one";
+
+  SECTION("the files of receptance, simulate and freefield per configuration, samples and the smooth run beside") {
+    for (const char* f : {"W/receptance.csv", "W/ground_forces.csv", "W/contact_forces.csv", "W/ground_velocity.csv", "W/metrics.csv",
+                          "W/attenuation.csv", "W/seed_2/central_force.csv", "W/seed_2/metrics.csv", "K/smooth/ground_forces.csv",
+                          "statistics.csv", "summary.csv", "report.md", "figures/fig14_force_spectra.csv", "figures/fig18_attenuation.csv"}) {
+      INFO(f);
+      CHECK(fs::is_regular_file(out / f));
+    }
+    CHECK(slurp(out / "report.md").find("W: model A, Winkler") != std::string::npos);
+  }
+
+  SECTION("the results do not depend on the number of threads, bit for bit") {
+    for (const char* f : {"statistics.csv", "summary.csv", "W/ground_forces.csv", "K/seed_2/ground_velocity.csv", "K/receptance.csv",
+                          "figures/fig14_force_spectra.csv"}) {
+      INFO(f);
+      CHECK(slurp(out / f) == slurp(run.dir.path / "three" / f));
+    }
+  }
+
+  const Stats stats(out / "statistics.csv");
+  SECTION("the ground-force spectrum peaks at f_c = v/b and at the f_c line f_a = v/l_w, and is silent at f_a/2") {
+    const double fc = kShortSpeed_m_s / kShortPitch_m, fa = kShortSpeed_m_s / kShortWheelbase_m;
+    for (const char* c : {"W", "K"}) {
+      for (const char* rail : {"smooth", "irregular"}) {
+        INFO(c << " " << rail);
+        // A comb of N = 4 bogies has lobes f_c/N = 1.25 Hz wide; the
+        // envelope (wheelset factor cos(πf l_w/v), influence line) shifts
+        // the maximum by its log-slope over the lobe's curvature, ≈ 0.05 Hz
+        // here: 2 % of the line frequency bounds that with room.
+        CHECK(stats.row("carriage_peak_hz", c, rail)[0] == Approx(fc).epsilon(0.02));
+        CHECK(stats.row("axle_peak_hz", c, rail)[0] == Approx(fa).epsilon(0.02));
+        // f_a/2 = 3 f_c sits on a carriage line of the comb; only the
+        // wheelset pair's zero can silence it. Quasi-statically it is exactly
+        // zero; the vehicle's and track's dynamics leave a few per mille.
+        CHECK(stats.row("half_axle_suppression", c, rail)[0] < 0.02);
+      }
+    }
+  }
+
+  SECTION("statistics.csv and report.md equal a recomputation from each run's CSV files") {
+    std::vector<double> w, k, d, ppv;
+    for (const char* seed : {"", "seed_2/"}) {
+      const std::string wf = std::string("W/") + seed + (seed[0] ? "central_force.csv" : "ground_forces.csv");
+      const std::string kf = std::string("K/") + seed + (seed[0] ? "central_force.csv" : "ground_forces.csv");
+      w.push_back(column_max(out / wf, "sleeper_30"));
+      k.push_back(column_max(out / kf, "sleeper_30"));
+      d.push_back(100 * (k.back() - w.back()) / std::abs(w.back()));
+      ppv.push_back(io::read_csv(out / (std::string("K/") + seed + "metrics.csv")).column("ppv_m_s")[0]);
+    }
+    // The same doubles (CSV round-trips exactly) summed in the same order:
+    // equal to the last bit but for the summation's own rounding.
+    const auto sw = stats.row("central_peak_n", "W", "irregular");
+    CHECK(sw[0] == Approx(mean(w)).epsilon(1e-14));
+    CHECK(sw[1] == Approx(sample_sd(w)).epsilon(1e-12));
+    CHECK(sw[2] == std::min(w[0], w[1]));
+    CHECK(sw[3] == std::max(w[0], w[1]));
+    const auto sd = stats.row("diff_central_peak_percent", "K-W", "irregular");
+    CHECK(sd[0] == Approx(mean(d)).epsilon(1e-12));
+    CHECK(sd[1] == Approx(sample_sd(d)).epsilon(1e-12));
+    CHECK(stats.row("ppv_8m_m_s", "K", "irregular")[0] == Approx(mean(ppv)).epsilon(1e-14));
+    const std::string md = slurp(out / "report.md");
+    const std::string line = "| diff_central_peak_percent | K-W | irregular | 2 | " + campaign::report_number(mean(d)) + " | " +
+                             campaign::report_number(sample_sd(d)) + " | " + campaign::report_number(*std::min_element(d.begin(), d.end())) +
+                             " | " + campaign::report_number(*std::max_element(d.begin(), d.end())) + " |";
+    CHECK(md.find(line) != std::string::npos);
+    const std::string finding = "| K-W, peak ground force, central sleeper | > 5 % | | " + campaign::report_number(mean(d)) + " ± " +
+                                campaign::report_number(sample_sd(d));
+    CHECK(md.find(finding) != std::string::npos);
+  }
+}
+
+TEST_CASE("bad campaign files: an error naming the file and the key, a non-zero exit and no output folder") {
+  ScratchDir dir("study-bad");
+  write_short_campaign(dir.path);
+  const std::string head = "format = 1\n";
+  const std::string conf = "[[configuration]]\nname = \"W\"\nfile = \"W.toml\"\n";
+  struct Bad {
+    const char* what;
+    std::string text;
+    std::string expected;  // in the message, after the file name
+  };
+  const Bad bad[] = {
+      {"a configuration naming a missing file", head + "[[configuration]]\nname = \"X\"\nfile = \"missing.toml\"\n",
+       "configuration[0].file: no such study file"},
+      {"an empty configuration list", head + "configuration = []\n", "configuration: empty"},
+      {"seeds = 0", head + "seeds = 0\n" + conf, "seeds: must be 1"},
+      {"a sweep over an unknown key", head + conf + "[sweep]\nvehicle.sped_kmh = [100, 200]\n", "sweep.vehicle.sped_kmh: value 100"},
+      {"a sweep value of the wrong type", head + conf + "[sweep]\nvehicle.speed_kmh = [\"fast\"]\n",
+       "sweep.vehicle.speed_kmh: value \"fast\""},
+      {"a sweep over numbers and strings", head + conf + "[sweep]\nvehicle.speed_kmh = [100, \"fast\"]\n",
+       "sweep.vehicle.speed_kmh: must be an array of numbers or an array of strings"},
+  };
+  for (const auto& b : bad) {
+    INFO(b.what);
+    const auto file = dir.path / "bad.toml";
+    write_text(file, b.text);
+    const auto out = dir.path / "out";
+    const auto r = run_cli("study '" + file.string() + "' -o '" + out.string() + "' --quiet", dir);
+    INFO(r.err);
+    CHECK(r.exit_code == 1);
+    CHECK(r.err.find(file.string() + ":") != std::string::npos);
+    CHECK(r.err.find(b.expected) != std::string::npos);
+    CHECK_FALSE(fs::exists(out));
+    for (const auto& e : fs::directory_iterator(dir.path)) CHECK(e.path().filename().string().find("railvib-partial") == std::string::npos);
+  }
+  SECTION("the study's own reason comes along") {
+    write_text(dir.path / "bad.toml", head + conf + "[sweep]\nvehicle.speed_kmh = [\"fast\"]\n");
+    const auto r = run_cli("study '" + (dir.path / "bad.toml").string() + "' -o '" + (dir.path / "out").string() + "'", dir);
+    CHECK(r.err.find("must be a number, got a string") != std::string::npos);
+  }
+}
+
+TEST_CASE("a speed sweep on a smooth rail: the quasi-static peak ground force hardly moves, the PPV grows with speed") {
+  ScratchDir dir("study-sweep");
+  write_text(dir.path / "W.toml", short_study_toml(kWinkler));
+  const auto study = dir.path / "sweep.toml";
+  write_text(study, "format = 1\n[[configuration]]\nname = \"W\"\nfile = \"W.toml\"\nset = [\"irregularity.kind=none\"]\n"
+                    "[sweep]\nvehicle.speed_kmh = [72, 144, 216]\n");
+  const auto r = run_cli("study '" + study.string() + "' -o '" + (dir.path / "out").string() + "'" + kShortOptions, dir);
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  const auto t = io::read_csv(dir.path / "out" / "summary.csv", {"case", "configuration", "rail"});
+  REQUIRE(t.rows() == 3);
+  const auto& speed = t.column("vehicle.speed_kmh");
+  const auto& peak = t.column("central_peak_n");
+  const auto& ppv = t.column("ppv_8m_m_s");
+  CHECK(speed == std::vector<double>{72, 144, 216});
+  CHECK(fs::is_regular_file(dir.path / "out" / "W-speed_kmh_144" / "ground_forces.csv"));
+  CHECK(fs::is_regular_file(dir.path / "out" / "figures" / "sweep_ppv_8m_m_s.csv"));
+  // A load moving at v on a beam on an elastic foundation is amplified by
+  // about 1/(1 − (v/v_cr)²) over its static effect, v_cr = (4 k EI/m²)^{1/4}.
+  // Bound: k the ballast and the Winkler spring in series per metre, m the
+  // two rails, the sleepers and the whole foundation mass per metre (moving
+  // all of it with the rail overestimates the inertia): v_cr ≈ 196 m/s,
+  // ≤ 10 % at 60 m/s, ≤ 4.5 % at 40 m/s.
+  const double k = 1 / (1 / 47e6 + 1 / 40e6) / 0.6, EI = 2 * 210e9 * 3055e-8;
+  const double m = 2 * 7850 * 63.9e-4 + (150 + 460) / 0.6;
+  const double v_cr = std::pow(4 * k * EI / (m * m), 0.25);
+  for (std::size_t i = 1; i < 3; ++i) {
+    INFO(speed[i]);
+    const double v = speed[i] / 3.6;
+    CHECK(peak[i] / peak[0] - 1 < 1 / (1 - v * v / (v_cr * v_cr)) - 1);
+    // The amplification only grows with v: no faster run peaks lower than the
+    // slowest less that one's own amplification, ≤ 1 % at 20 m/s.
+    const double v0 = speed[0] / 3.6;
+    CHECK(peak[i] >= peak[0] * (1 - (1 / (1 - v0 * v0 / (v_cr * v_cr)) - 1)));
+    CHECK(ppv[i] > ppv[i - 1]);
+  }
+}
