@@ -63,12 +63,14 @@ int run_study(int argc, char** argv) {
   po::positional_options_description positional;
   StudyArgs args;
   bool quiet = false, no_plot = false;
+  int seeds = 0;
   campaign::RunOptions run;
   add_study_options(options, positional, args, "study-out");
   options.add_options()
     ("threads", po::value<int>(&run.threads)->default_value(0), "runs at once (0: all cores; RAILVIB_THREADS if set); the results do not depend on it")
     ("f-max", po::value<double>(&run.free_field.f_max_hz)->default_value(250), "free field: highest frequency [Hz]")
     ("impulse-duration", po::value<double>(&run.free_field.impulse_s)->default_value(2.0), "free field: assumed soil impulse-response length [s]")
+    ("seeds", po::value<int>(&seeds)->default_value(0), "irregularity samples per configuration (0: the file's `seeds`)")
     ("quiet,q", po::bool_switch(&quiet), "no progress bars (they are shown on a terminal only)")
     ("no-plot", po::bool_switch(&no_plot), "write the figure CSVs and scripts but do not run gnuplot");
   if (!parse(argc, argv, "railvib study STUDY [-o DIR] [--set key=value]... [--threads N] [--quiet]",
@@ -81,11 +83,12 @@ int run_study(int argc, char** argv) {
              options, positional)) {
     return 0;
   }
+  if (seeds < 0) throw po::error("--seeds must be >= 0");
   if (run.threads == 0) {
     if (const char* t = std::getenv("RAILVIB_THREADS")) run.threads = std::atoi(t);
   }
   const auto t0 = Clock::now();
-  const campaign::Plan plan = campaign::read_plan(args.study, args.overrides);
+  const campaign::Plan plan = campaign::read_plan(args.study, args.overrides, seeds);
   const double plan_s = std::chrono::duration<double>(Clock::now() - t0).count();
 
   ProgressBar bar;

@@ -92,7 +92,7 @@ std::string Plan::point_label(std::size_t point) const {
   return s;
 }
 
-Plan read_plan(const fs::path& file, const std::vector<std::string>& overrides) {
+Plan read_plan(const fs::path& file, const std::vector<std::string>& overrides, int seeds_override) {
   const auto doc = study::Document::load(file);
   const study::Table root = doc->root();
   Plan plan;
@@ -150,6 +150,7 @@ Plan read_plan(const fs::path& file, const std::vector<std::string>& overrides) 
     root.finish();
   }
 
+  if (seeds_override > 0) plan.seeds = seeds_override;
   plan.points = {{}};
   for (const auto& s : plan.sweeps) {
     std::vector<std::vector<std::size_t>> next;

@@ -81,6 +81,7 @@ struct Plan {
 /// Reads a campaign file (or a plain study file: one configuration, named by
 /// its stem) and loads every case's study. Throws InputError naming the
 /// campaign file and key (a study's own error is carried in the message).
-[[nodiscard]] Plan read_plan(const std::filesystem::path& file, const std::vector<std::string>& overrides = {});
+/// `seeds` > 0 replaces the file's `seeds`.
+[[nodiscard]] Plan read_plan(const std::filesystem::path& file, const std::vector<std::string>& overrides = {}, int seeds = 0);
 
 }  // namespace railvib::campaign
