@@ -47,7 +47,7 @@ const std::vector<Scheme> kSchemes = {
     {"hht", {"alpha=-0.05"}, 96, 2},
     {"rk4", {}, 720, 4},
     {"dopri5", {}, 720, 0},
-    // {"generalized-alpha", {}, 96, 2},  // once the plugin exists (issue 8)
+    {"generalized-alpha", {"rho_inf=0.9"}, 96, 2},
 };
 
 // 14 sleepers (8.4 m, 4-sleeper zones): the leading wheelset enters through a
