@@ -115,6 +115,8 @@ Plan read_plan(const fs::path& file, const std::vector<std::string>& overrides, 
     if (seeds < 1 || seeds > 100000) root.fail("seeds", "must be 1 to 100000 irregularity samples (got " + std::to_string(seeds) + ")");
     plan.seeds = static_cast<int>(seeds);
     plan.smooth = root.boolean_or("smooth", true);
+    plan.fitted_reference = root.boolean_or("fitted_reference", true);
+    plan.soil_reference = root.boolean_or("soil_reference", false);
     const auto tables = root.tables("configuration");
     if (tables.empty()) root.fail("configuration", "empty: list at least one [[configuration]]");
     std::set<std::string> names;

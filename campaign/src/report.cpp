@@ -103,15 +103,26 @@ Figure fig09(const Plan& p, const CampaignResult& r, const fs::path& dir) {
     header.push_back(p.configurations[i].name + "_direct_phase_deg");
     cols.push_back(ph);
   }
+  std::vector<std::string> titles = legends(p);
+  for (std::size_t k = 0; k < r.reference_receptance.size(); ++k) {
+    const auto& rc = r.reference_receptance[k];
+    std::vector<double> db, ph;
+    for (const auto& z : rc.receptance.direct_m_per_n) db.push_back(20 * std::log10(std::abs(z))), ph.push_back(180 / kPi * std::arg(z));
+    header.push_back("reference_" + std::to_string(k) + "_direct_db_re_1m_per_n");
+    cols.push_back(db);
+    header.push_back("reference_" + std::to_string(k) + "_direct_phase_deg");
+    cols.push_back(ph);
+    titles.push_back(p.configurations[p.reference].name + " track, " + rc.label);
+  }
   write_columns(dir / "fig09_receptance.csv", header, cols);
   std::ostringstream gp;
   gp << kHead << "set output 'fig09_receptance.png'\nset multiplot layout 2,1 title 'Direct track receptance (paper Fig. 9)'\n"
      << "set ylabel 'receptance [dB re 1 m/N]'\nplot ";
-  for (std::size_t i = 0; i < p.configurations.size(); ++i)
-    gp << (i ? ", " : "") << "'fig09_receptance.csv' skip 1 using 1:" << 2 + 2 * i << " with lines lw 1.5 title " << q(legend(p, i));
+  for (std::size_t i = 0; i < titles.size(); ++i)
+    gp << (i ? ", " : "") << "'fig09_receptance.csv' skip 1 using 1:" << 2 + 2 * i << " with lines lw 1.5 title " << q(titles[i]);
   gp << "\nset xlabel 'frequency [Hz]'\nset ylabel 'phase [deg]'\nset yrange [-180:180]\nset ytics 45\nplot ";
-  for (std::size_t i = 0; i < p.configurations.size(); ++i)
-    gp << (i ? ", " : "") << "'fig09_receptance.csv' skip 1 using 1:" << 3 + 2 * i << " with lines lw 1.5 title " << q(legend(p, i));
+  for (std::size_t i = 0; i < titles.size(); ++i)
+    gp << (i ? ", " : "") << "'fig09_receptance.csv' skip 1 using 1:" << 3 + 2 * i << " with lines lw 1.5 title " << q(titles[i]);
   gp << "\nunset multiplot\n";
   return {"fig09_receptance", "Direct receptance of each configuration's track (Fig. 9)", gp.str()};
 }

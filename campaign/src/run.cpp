@@ -162,24 +162,46 @@ CampaignResult run_plan(const Plan& plan, const fs::path& folder, const RunOptio
   const int workers = worker_count(options.threads, C);
   for (const auto& c : plan.cases) fs::create_directories(folder / c.folder);
 
-  // 1. Receptance of each configuration at each sweep point (the first case's study).
+  // 1. Receptance of each configuration at each sweep point (the first
+  // case's study), and the references of Fig. 9 on the reference track.
   {
     StageClock clock(out, options, "receptance");
     out.receptance.resize(plan.configurations.size() * P);
     std::vector<const Case*> first(out.receptance.size(), nullptr);
     for (const auto& c : plan.cases)
       if (!first[c.configuration * P + c.point]) first[c.configuration * P + c.point] = &c;
-    std::vector<std::shared_ptr<const Foundation>> foundations(first.size());
-    for (std::size_t i = 0; i < first.size(); ++i) foundations[i] = first[i]->study->require_foundation();
+    struct Job {
+      const Study* study;
+      std::shared_ptr<const Foundation> foundation;
+      ConfigurationReceptance* result;
+      fs::path file;  ///< empty: not written
+    };
+    std::vector<Job> jobs;
+    for (std::size_t i = 0; i < first.size(); ++i) {
+      jobs.push_back({first[i]->study.get(), first[i]->study->require_foundation(), &out.receptance[i],
+                      folder / plan.point_folder(first[i]->configuration, first[i]->point) / "receptance.csv"});
+    }
+    const Study& ref = *first[plan.reference * P]->study;
+    if (ref.soil && ref.track && ref.track->sleeper_length_m > 0 && ref.track->sleeper_width_m > 0) {
+      out.reference_receptance.reserve(2);
+      auto add = [&](const char* model, const char* label) {
+        Parameters params("foundation", {});
+        out.reference_receptance.push_back({{}, {}, label});
+        jobs.push_back({&ref, ref.plugin_loader().make_foundation(model, params, ref.plugin_context()), &out.reference_receptance.back(), {}});
+      };
+      if (plan.fitted_reference) add("impedance-fitted", "CLM fitted to the soil (impedance-fitted, 1-100 Hz)");
+      if (plan.soil_reference) add("layered-soil", "soil-coupled reference (layered-soil)");
+    }
     std::atomic<std::size_t> done = 0;
-    parallel_for(first.size(), worker_count(options.threads, first.size()), Schedule::interleaved, [&](std::size_t i, int) {
-      const Study& st = *first[i]->study;
-      const track::TrackModel model(st.require_track(), foundations[i]);
-      auto& r = out.receptance[i];
-      r.frequency_hz = (st.receptance ? *st.receptance : ReceptanceConfig{}).frequencies_hz();
+    // Longest first: the soil-coupled reference, if any, is the last job.
+    parallel_for(jobs.size(), worker_count(options.threads, jobs.size()), Schedule::interleaved, [&](std::size_t n, int) {
+      const Job& j = jobs[jobs.size() - 1 - n];
+      const track::TrackModel model(j.study->require_track(), j.foundation);
+      auto& r = *j.result;
+      r.frequency_hz = (j.study->receptance ? *j.study->receptance : ReceptanceConfig{}).frequencies_hz();
       r.receptance = track::track_receptance(model, r.frequency_hz, 1);
-      write_receptance(folder / plan.point_folder(first[i]->configuration, first[i]->point) / "receptance.csv", r);
-      clock.report(static_cast<double>(++done) / static_cast<double>(first.size()));
+      if (!j.file.empty()) write_receptance(j.file, r);
+      clock.report(static_cast<double>(++done) / static_cast<double>(jobs.size()));
     });
   }
 

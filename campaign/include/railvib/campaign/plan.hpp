@@ -11,6 +11,8 @@
 //   seeds = 10                    irregularity samples per configuration
 //   smooth = true                 also a run of each configuration on a smooth rail
 //   reference = "A"               configuration the differences are taken against
+//   fitted_reference = true       Fig. 9 adds its track on the CLM fitted to its soil
+//   soil_reference = false        … and on the exact layered soil (costly)
 //   [[configuration]]
 //   name = "A"                    folder name and legend key
 //   label = "model A, Winkler"    legend text
@@ -65,6 +67,8 @@ struct Plan {
   int seeds = 1;
   bool smooth = true;
   std::size_t reference = 0;
+  bool fitted_reference = true;  ///< Fig. 9: the reference track on the CLM fitted to its [soil]
+  bool soil_reference = false;   ///< Fig. 9: … and on the exact layered soil (costly: ~30 s CPU for Table 3)
   std::vector<Configuration> configurations;
   std::vector<Sweep> sweeps;
   /// Sweep points: the cartesian product of the sweeps' values, the first

@@ -59,11 +59,15 @@ struct CaseResult {
 struct ConfigurationReceptance {
   std::vector<double> frequency_hz;
   track::Receptance receptance;
+  std::string label;  ///< for a reference: its legend
 };
 
 struct CampaignResult {
   std::vector<CaseResult> cases;                   ///< as plan.cases
   std::vector<ConfigurationReceptance> receptance;  ///< [configuration · points + point]
+  /// The reference configuration's track on the CLM fitted to its soil and,
+  /// when the plan asks, on the exact layered soil (paper Fig. 9).
+  std::vector<ConfigurationReceptance> reference_receptance;
   struct Stage {
     std::string name;
     double seconds = 0;
