@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
 #include <mutex>
 
@@ -56,13 +57,21 @@ class ProgressBar {
   Clock::time_point start_, last_;
 };
 
+// RAILVIB_CACHE_DIR, else $XDG_CACHE_HOME/railvib, else ~/.cache/railvib (none without a home).
+std::filesystem::path default_cache_dir() {
+  if (const char* d = std::getenv("RAILVIB_CACHE_DIR"); d && *d) return d;
+  if (const char* x = std::getenv("XDG_CACHE_HOME"); x && *x) return std::filesystem::path(x) / "railvib";
+  if (const char* h = std::getenv("HOME"); h && *h) return std::filesystem::path(h) / ".cache" / "railvib";
+  return {};
+}
+
 }  // namespace
 
 int run_study(int argc, char** argv) {
   po::options_description options("options");
   po::positional_options_description positional;
   StudyArgs args;
-  bool quiet = false, no_plot = false;
+  bool quiet = false, no_plot = false, no_cache = false;
   int seeds = 0;
   campaign::RunOptions run;
   add_study_options(options, positional, args, "study-out");
@@ -71,6 +80,7 @@ int run_study(int argc, char** argv) {
     ("f-max", po::value<double>(&run.free_field.f_max_hz)->default_value(250), "free field: highest frequency [Hz]")
     ("impulse-duration", po::value<double>(&run.free_field.impulse_s)->default_value(2.0), "free field: assumed soil impulse-response length [s]")
     ("seeds", po::value<int>(&seeds)->default_value(0), "irregularity samples per configuration (0: the file's `seeds`)")
+    ("no-cache", po::bool_switch(&no_cache), "compute the soil transfer functions even when the cache has them, and keep none")
     ("quiet,q", po::bool_switch(&quiet), "no progress bars (they are shown on a terminal only)")
     ("no-plot", po::bool_switch(&no_plot), "write the figure CSVs and scripts but do not run gnuplot");
   if (!parse(argc, argv, "railvib study STUDY [-o DIR] [--set key=value]... [--threads N] [--quiet]",
@@ -87,6 +97,7 @@ int run_study(int argc, char** argv) {
   if (run.threads == 0) {
     if (const char* t = std::getenv("RAILVIB_THREADS")) run.threads = std::atoi(t);
   }
+  if (!no_cache) run.cache_dir = default_cache_dir();
   const auto t0 = Clock::now();
   const campaign::Plan plan = campaign::read_plan(args.study, args.overrides, seeds);
   const double plan_s = std::chrono::duration<double>(Clock::now() - t0).count();

@@ -636,7 +636,8 @@ void write_report(const Plan& p, const CampaignResult& r, const fs::path& folder
   md << "## Stage timings\n\n| stage | wall time [s] |\n|---|---|\n";
   for (const auto& s : timings) md << "| " << s.name << " | " << report_number(s.seconds) << " |\n";
   for (const auto& s : r.stages) md << "| " << s.name << " | " << report_number(s.seconds) << " |\n";
-  md << "\nSoil transfer-function sets built: " << r.free_field_models << " (shared by every run on the same site and record shape).\n";
+  md << "\nSoil transfer-function sets: " << r.free_field_models << ", of which " << r.free_field_cached
+     << " read from the cache (each shared by every run on the same site and record shape).\n";
   if (!md) throw InputError({(folder / "report.md").string(), 0, 0}, "", "cannot write this file");
 }
 

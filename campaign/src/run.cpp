@@ -266,8 +266,12 @@ CampaignResult run_plan(const Plan& plan, const fs::path& folder, const RunOptio
       const std::string key = site_key(site, forces[i].sleeper.size(), forces[i].time_s.size(), forces[i].dt_s());
       auto& m = models[key];
       if (!m) {
-        m = std::make_shared<const propagation::FreeFieldModel>(site, forces[i].sleeper, forces[i].time_s.size(),
-                                                                forces[i].dt_s(), options.free_field);
+        const auto& f = forces[i];
+        m = options.cache_dir.empty()
+                ? std::make_shared<const propagation::FreeFieldModel>(site, f.sleeper, f.time_s.size(), f.dt_s(), options.free_field)
+                : std::make_shared<const propagation::FreeFieldModel>(site, f.sleeper, f.time_s.size(), f.dt_s(), options.free_field,
+                                                                      options.cache_dir);
+        out.free_field_cached += m->from_cache() ? 1 : 0;
       }
       model_of[i] = m;
     }

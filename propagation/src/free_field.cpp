@@ -1,15 +1,22 @@
 #include <railvib/propagation/free_field.hpp>
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <functional>
 #include <memory>
+#include <sstream>
 #include <numbers>
 
 #include <railvib/analysis/fft.hpp>
 #include <railvib/core/checks.hpp>
 #include <railvib/core/parallel.hpp>
 #include <railvib/soil/greens.hpp>
+#include <railvib/version.hpp>
 
 namespace railvib::propagation {
 
@@ -50,6 +57,24 @@ void FreeFieldOptions::validate() const {
 FreeFieldModel::FreeFieldModel(Site site, std::vector<int> sleepers, std::size_t samples, double dt_s,
                                FreeFieldOptions options)
     : site_(std::move(site)), sleepers_(std::move(sleepers)), samples_(samples), dt_(dt_s), options_(options) {
+  size_grids();
+  compute_transfer_functions();
+}
+
+FreeFieldModel::FreeFieldModel(Site site, std::vector<int> sleepers, std::size_t samples, double dt_s,
+                               FreeFieldOptions options, const std::filesystem::path& cache_dir)
+    : site_(std::move(site)), sleepers_(std::move(sleepers)), samples_(samples), dt_(dt_s), options_(options) {
+  size_grids();
+  const std::string key = cache_key();
+  char name[40];
+  std::snprintf(name, sizeof name, "freefield-%016zx.bin", std::hash<std::string>{}(key));
+  const auto file = cache_dir / name;
+  if (read_cache(file)) return;
+  compute_transfer_functions();
+  write_cache(file);
+}
+
+void FreeFieldModel::size_grids() {
   site_.validate();
   options_.validate();
   if (samples_ < 2 || !(dt_ > 0) || !std::isfinite(dt_)) {
@@ -67,7 +92,9 @@ FreeFieldModel::FreeFieldModel(Site site, std::vector<int> sleepers, std::size_t
   Lc_ = even_fast_size(2 * (M_ + 1));
   Lf_ = q_ * Lc_;
   K_ = static_cast<std::size_t>(std::floor(f_max_ / df_));
+}
 
+void FreeFieldModel::compute_transfer_functions() {
   const std::size_t S = sleepers_.size(), R = site_.receivers_m.size();
   std::vector<std::array<double, 2>> points;
   points.reserve(S * R);
@@ -83,6 +110,55 @@ FreeFieldModel::FreeFieldModel(Site site, std::vector<int> sleepers, std::size_t
     const auto h = soil::footprint_to_points_table(ls, site_.footprint, points, options_.tolerance);
     for (std::size_t p = 0; p < h.size(); ++p) Hc_[p][m] = h[p];
   });
+}
+
+std::string FreeFieldModel::cache_key() const {
+  std::ostringstream k;
+  k.precision(17);
+  k << "railvib " << kVersion << " free-field transfer functions, format 1\nlayers";
+  for (const auto& l : site_.layers) k << ' ' << l.thickness_m << ' ' << l.E_pa << ' ' << l.nu << ' ' << l.rho_kg_m3 << ' ' << l.damping;
+  k << "\nfootprint " << site_.footprint.length_m << ' ' << site_.footprint.width_m << "\nspacing " << site_.spacing_m
+    << "\ncentral " << site_.central_sleeper << "\nreceivers";
+  for (double r : site_.receivers_m) k << ' ' << r;
+  k << "\nsleepers";
+  for (int s : sleepers_) k << ' ' << s;
+  k << "\ngrid " << dfc_ << ' ' << M_ << "\ntolerance " << options_.tolerance << "\n";
+  return k.str();
+}
+
+bool FreeFieldModel::read_cache(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) return false;
+  const std::string key = cache_key();
+  std::string stored(key.size(), '\0');
+  in.read(stored.data(), static_cast<std::streamsize>(stored.size()));
+  if (!in || stored != key) return false;
+  const std::size_t P = sleepers_.size() * site_.receivers_m.size();
+  std::vector<std::vector<Complex>> h(P, std::vector<Complex>(M_ + 1));
+  for (auto& row : h) in.read(reinterpret_cast<char*>(row.data()), static_cast<std::streamsize>(row.size() * sizeof(Complex)));
+  if (!in || in.peek() != std::char_traits<char>::eof()) return false;
+  Hc_ = std::move(h);
+  from_cache_ = true;
+  return true;
+}
+
+void FreeFieldModel::write_cache(const std::filesystem::path& file) const {
+  std::error_code ec;
+  std::filesystem::create_directories(file.parent_path(), ec);
+  auto tmp = file;
+  tmp += ".partial-" + std::to_string(::getpid());
+  {
+    std::ofstream out(tmp, std::ios::binary);
+    const std::string key = cache_key();
+    out.write(key.data(), static_cast<std::streamsize>(key.size()));
+    for (const auto& row : Hc_) out.write(reinterpret_cast<const char*>(row.data()), static_cast<std::streamsize>(row.size() * sizeof(Complex)));
+    if (!out) {
+      std::filesystem::remove(tmp, ec);
+      return;
+    }
+  }
+  std::filesystem::rename(tmp, file, ec);
+  if (ec) std::filesystem::remove(tmp, ec);
 }
 
 bool FreeFieldModel::fits(const soil::GroundForces& forces) const {

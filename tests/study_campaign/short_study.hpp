@@ -60,7 +60,8 @@ inline std::filesystem::path write_short_campaign(const std::filesystem::path& d
   return dir / "study.toml";
 }
 
-/// The options that keep the free field of the short study cheap.
-inline const char* kShortOptions = " --f-max 80 --impulse-duration 1 --quiet";
+/// The options that keep the free field of the short study cheap (and out of
+/// the user's cache).
+inline const char* kShortOptions = " --f-max 80 --impulse-duration 1 --quiet --no-cache";
 
 }  // namespace railvib::testing

@@ -61,16 +61,21 @@ double sample_sd(const std::vector<double>& x) {
 }  // namespace
 
 // The short campaign run once (Catch runs a test case again for each
-// section): on one thread, and on three.
+// section): on one thread; on three, keeping the soil transfer functions in a
+// cache; on two, reading them from it.
 struct ShortRun {
   ScratchDir dir{"study-e2e"};
-  CliResult one, three;
+  CliResult one, three, cached;
   ShortRun() {
     const auto study = write_short_campaign(dir.path);
+    const std::string options = " --f-max 80 --impulse-duration 1 --quiet";
     ::setenv("RAILVIB_THREADS", "1", 1);
-    one = run_cli("study '" + study.string() + "' -o '" + (dir.path / "one").string() + "'" + kShortOptions, dir);
+    one = run_cli("study '" + study.string() + "' -o '" + (dir.path / "one").string() + "' --no-cache" + options, dir);
     ::unsetenv("RAILVIB_THREADS");
-    three = run_cli("study '" + study.string() + "' -o '" + (dir.path / "three").string() + "' --threads 3" + kShortOptions, dir);
+    ::setenv("RAILVIB_CACHE_DIR", (dir.path / "cache").c_str(), 1);
+    three = run_cli("study '" + study.string() + "' -o '" + (dir.path / "three").string() + "' --threads 3 --no-plot" + options, dir);
+    cached = run_cli("study '" + study.string() + "' -o '" + (dir.path / "cached").string() + "' --threads 2 --no-plot" + options, dir);
+    ::unsetenv("RAILVIB_CACHE_DIR");
   }
 };
 
@@ -84,6 +89,7 @@ TEST_CASE("a short campaign: spectral lines of the train, statistics recomputed 
   INFO(run.one.err << run.three.err);
   REQUIRE(run.one.exit_code == 0);
   REQUIRE(run.three.exit_code == 0);
+  REQUIRE(run.cached.exit_code == 0);
   const fs::path out = run.dir.path / "one";
 
   SECTION("the files of receptance, simulate and freefield per configuration, samples and the smooth run beside") {
@@ -96,12 +102,15 @@ TEST_CASE("a short campaign: spectral lines of the train, statistics recomputed 
     CHECK(slurp(out / "report.md").find("W: model A, Winkler") != std::string::npos);
   }
 
-  SECTION("the results do not depend on the number of threads, bit for bit") {
+  SECTION("the results do not depend on the number of threads, nor on the soil's transfer functions being cached, bit for bit") {
     for (const char* f : {"statistics.csv", "summary.csv", "W/ground_forces.csv", "K/seed_2/ground_velocity.csv", "K/receptance.csv",
                           "figures/fig14_force_spectra.csv"}) {
       INFO(f);
       CHECK(slurp(out / f) == slurp(run.dir.path / "three" / f));
+      CHECK(slurp(out / f) == slurp(run.dir.path / "cached" / f));
     }
+    CHECK(slurp(run.dir.path / "three" / "report.md").find("1, of which 0 read from the cache") != std::string::npos);
+    CHECK(slurp(run.dir.path / "cached" / "report.md").find("1, of which 1 read from the cache") != std::string::npos);
   }
 
   const Stats stats(out / "statistics.csv");

@@ -30,6 +30,9 @@ using ProgressFn = std::function<void(const std::string& stage, double fraction)
 struct RunOptions {
   int threads = 0;  ///< workers for the cases of a stage (≤ 0: the hardware's)
   propagation::FreeFieldOptions free_field{};
+  /// Where soil transfer functions are kept between runs (empty: not kept);
+  /// see propagation::FreeFieldModel.
+  std::filesystem::path cache_dir{};
   ProgressFn progress{};
 };
 
@@ -73,7 +76,8 @@ struct CampaignResult {
     double seconds = 0;
   };
   std::vector<Stage> stages;
-  std::size_t free_field_models = 0;  ///< distinct soil transfer-function sets built
+  std::size_t free_field_models = 0;  ///< distinct soil transfer-function sets used
+  std::size_t free_field_cached = 0;  ///< of which read from the cache
 };
 
 /// The nominal part of a track: sleepers [2·n_t, n − 1 − 2·n_t], n_t the

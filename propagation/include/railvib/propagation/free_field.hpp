@@ -24,6 +24,8 @@
 // (parallel_for): each item is computed whole by one worker, so the result
 // is the same bit for bit for any thread count.
 #include <cstddef>
+#include <filesystem>
+#include <string>
 #include <vector>
 
 #include <railvib/core/error.hpp>
@@ -72,6 +74,13 @@ struct FreeFieldResult {
 class FreeFieldModel {
  public:
   FreeFieldModel(Site site, std::vector<int> sleepers, std::size_t samples, double dt_s, FreeFieldOptions options = {});
+  /// The same, through a cache folder: the transfer functions are read from
+  /// `cache_dir` when a file there was made from the very same inputs (its
+  /// key, every input written out in full precision, must match), else
+  /// computed and written there (atomically; a cache that cannot be written
+  /// is skipped). The bits are those of the computation either way.
+  FreeFieldModel(Site site, std::vector<int> sleepers, std::size_t samples, double dt_s, FreeFieldOptions options,
+                 const std::filesystem::path& cache_dir);
 
   /// True when `forces` has this model's sleeper columns, length and step.
   [[nodiscard]] bool fits(const soil::GroundForces& forces) const;
@@ -86,6 +95,10 @@ class FreeFieldModel {
   [[nodiscard]] std::size_t n_fft() const noexcept { return n_fft_; }
   [[nodiscard]] double coarse_df_hz() const noexcept { return dfc_; }
   [[nodiscard]] std::size_t coarse_frequencies() const noexcept { return M_ + 1; }
+  /// Every input the transfer functions depend on, as text (the cache key).
+  [[nodiscard]] std::string cache_key() const;
+  /// True when the transfer functions came from the cache.
+  [[nodiscard]] bool from_cache() const noexcept { return from_cache_; }
 
  private:
   Site site_;
@@ -96,6 +109,12 @@ class FreeFieldModel {
   double f_max_ = 0, df_ = 0, dfc_ = 0;
   std::size_t n_fft_ = 0, q_ = 0, M_ = 0, Lc_ = 0, Lf_ = 0, K_ = 0;
   std::vector<std::vector<soil::Complex>> Hc_;  ///< [sleeper·receivers + receiver][coarse frequency]
+  bool from_cache_ = false;
+
+  void size_grids();
+  void compute_transfer_functions();
+  bool read_cache(const std::filesystem::path& file);
+  void write_cache(const std::filesystem::path& file) const;
 };
 
 /// One force set: FreeFieldModel(site, forces.sleeper, …).velocity(forces).
