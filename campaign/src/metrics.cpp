@@ -42,10 +42,9 @@ std::vector<MetricRow> campaign_metrics(const Plan& plan, const CampaignResult& 
     const auto& k = plan.cases[i];
     groups[{k.configuration, k.point, k.sample.smooth}].push_back(i);
   }
-  auto collect = [&](const std::vector<std::size_t>& cases, const std::string& name, auto&& value) {
+  auto collect = [&](const std::vector<std::size_t>& cases, auto&& value) {
     std::vector<double> v;
     for (std::size_t i : cases) value(result.cases[i], v);
-    (void)name;
     return v;
   };
   for (const auto& [key, cases] : groups) {
@@ -62,7 +61,7 @@ std::vector<MetricRow> campaign_metrics(const Plan& plan, const CampaignResult& 
       rows.push_back(std::move(r));
     }
     MetricRow pooled{"sleeper_peak_n", name, pi, smooth,
-                     collect(cases, "", [](const CaseResult& c, std::vector<double>& v) {
+                     collect(cases, [](const CaseResult& c, std::vector<double>& v) {
                        for (int s = c.nominal_first; s <= c.nominal_last; ++s) v.push_back(c.sleeper_peak_n[static_cast<std::size_t>(s)]);
                      }),
                      {}};

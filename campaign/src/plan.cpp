@@ -1,6 +1,8 @@
 #include <railvib/campaign/plan.hpp>
 
+#include <cctype>
 #include <set>
+#include <sstream>
 
 #include <toml++/toml.h>
 
@@ -61,7 +63,11 @@ Sweep read_sweep(const study::Table& sweep, const std::string& path) {
     } catch (const InputError&) {
       throw InputError(s.where, "sweep." + path, "must be an array of numbers or an array of strings");
     }
-    for (const auto& w : words) s.values.push_back(toml::value<std::string>(w).get().empty() ? "\"\"" : "\"" + w + "\"");
+    for (const auto& w : words) {
+      std::ostringstream quoted;  // TOML's own quoting, as --set reads it
+      quoted << toml::value<std::string>(w);
+      s.values.push_back(quoted.str());
+    }
   }
   if (s.values.empty()) throw InputError(s.where, "sweep." + path, "empty: give at least one value");
   return s;
