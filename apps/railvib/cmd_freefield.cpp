@@ -8,6 +8,7 @@
 
 #include <railvib/analysis/attenuation.hpp>
 #include <railvib/analysis/vibration_metrics.hpp>
+#include <railvib/campaign/case_files.hpp>
 #include <railvib/io/csv.hpp>
 #include <railvib/io/output_dir.hpp>
 #include <railvib/soil/abaqus_loads.hpp>
@@ -89,42 +90,27 @@ int run_freefield(int argc, char** argv) {
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   io::OutputDir out(args.output);
-  std::vector<std::string> header{"time_s"};
-  for (double d : sc.receivers_m) header.push_back("receiver_" + io::format_number(d) + "m");
-  {
-    io::CsvWriter csv(out.file("ground_velocity.csv"), header);
-    std::vector<double> row(header.size());
-    for (std::size_t i = 0; i < r.time_s.size(); ++i) {
-      row[0] = r.time_s[i];
-      for (std::size_t j = 0; j < r.velocity_m_s.size(); ++j) row[j + 1] = r.velocity_m_s[j][i];
-      csv.row(row);
-    }
-    csv.close();
-  }
+  campaign::write_ground_velocity(out.file("ground_velocity.csv"), r.time_s, sc.receivers_m, r.velocity_m_s);
   std::vector<double> ppv, kb;
-  {
-    io::CsvWriter csv(out.file("metrics.csv"), {"receiver_m", "ppv_m_s", "kb_fmax"});
-    for (std::size_t j = 0; j < r.velocity_m_s.size(); ++j) {
-      const auto m = analysis::vibration_metrics(r.velocity_m_s[j], forces.dt_s(), 1e3);
-      ppv.push_back(m.ppv);
-      kb.push_back(m.kb_fmax);
-      csv.row({sc.receivers_m[j], ppv.back(), kb.back()});
-      std::cout << "  receiver " << sc.receivers_m[j] << " m: PPV " << ppv.back() * 1e3 << " mm/s, KB_Fmax " << kb.back() << "\n";
-    }
-    csv.close();
+  for (std::size_t j = 0; j < r.velocity_m_s.size(); ++j) {
+    const auto m = analysis::vibration_metrics(r.velocity_m_s[j], forces.dt_s(), 1e3);
+    ppv.push_back(m.ppv);
+    kb.push_back(m.kb_fmax);
+    std::cout << "  receiver " << sc.receivers_m[j] << " m: PPV " << ppv.back() * 1e3 << " mm/s, KB_Fmax " << kb.back() << "\n";
   }
+  campaign::write_receiver_metrics(out.file("metrics.csv"), sc.receivers_m, ppv, kb);
   if (sc.receivers_m.size() >= 3) {
-    io::CsvWriter csv(out.file("attenuation.csv"), {"quantity", "A", "n", "r2"});
-    for (auto [name, y] : {std::pair{"ppv_m_s", &ppv}, std::pair{"kb_fmax", &kb}}) {
+    std::optional<analysis::PowerLawFit> fits[2];
+    for (int q = 0; q < 2; ++q) {
+      const char* name = q == 0 ? "ppv_m_s" : "kb_fmax";
       try {
-        const auto fit = analysis::fit_power_law(sc.receivers_m, *y);
-        csv.row(name, {fit.A, fit.n, fit.r2});
-        std::cout << "  " << name << " ~ d^-" << fit.n << " (r2 " << fit.r2 << ")\n";
+        fits[q] = analysis::fit_power_law(sc.receivers_m, q == 0 ? ppv : kb);
+        std::cout << "  " << name << " ~ d^-" << fits[q]->n << " (r2 " << fits[q]->r2 << ")\n";
       } catch (const InputError& e) {
         std::cerr << "railvib freefield: warning: no attenuation fit for " << name << ": " << e.what() << "\n";
       }
     }
-    csv.close();
+    campaign::write_attenuation(out.file("attenuation.csv"), fits[0], fits[1]);
   }
   if (synthetic || abaqus) soil::write_ground_forces(forces, out.file("ground_forces.csv"));
   if (abaqus) soil::write_abaqus_loads(forces, out.file("ground_forces_abaqus.inp"));

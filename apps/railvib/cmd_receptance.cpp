@@ -3,6 +3,7 @@
 #include <iostream>
 #include <sstream>
 
+#include <railvib/campaign/case_files.hpp>
 #include <railvib/io/csv.hpp>
 #include <railvib/io/gnuplot.hpp>
 #include <railvib/io/output_dir.hpp>
@@ -58,14 +59,7 @@ int run_receptance(int argc, char** argv) {
   const track::Receptance r = track::track_receptance(model, f, threads);
 
   io::OutputDir out(args.output);
-  io::CsvWriter csv(out.file("receptance.csv"), {"frequency_hz", "direct_re", "direct_im", "cross_re", "cross_im"});
-  for (std::size_t i = 0; i < f.size(); ++i) {
-    const double row[5] = {f[i], r.direct_m_per_n[i].real(), r.direct_m_per_n[i].imag(), r.cross_m_per_n[i].real(),
-                           r.cross_m_per_n[i].imag()};
-    if (!std::isfinite(row[1]) || !std::isfinite(row[3])) throw NumericalError("receptance is not finite at " + std::to_string(f[i]) + " Hz");
-    csv.row(row, 5);
-  }
-  csv.close();
+  campaign::write_receptance(out.file("receptance.csv"), f, r);
   if (plot) cli::plot(out, "receptance", "receptance", plot_script(study.title + " - " + study.foundation->model + " foundation"));
   out.commit();
   std::cout << "receptance: " << f.size() << " frequencies, " << model.dofs() << " track DOFs -> "

@@ -2,6 +2,7 @@
 #include <iostream>
 #include <sstream>
 
+#include <railvib/campaign/case_files.hpp>
 #include <railvib/study/study.hpp>
 #include <railvib/io/csv.hpp>
 #include <railvib/io/gnuplot.hpp>
@@ -12,21 +13,6 @@
 namespace railvib::cli {
 
 namespace {
-
-void write_table(io::OutputDir& out, const std::string& name, const std::string& prefix,
-                 const std::vector<double>& time, const std::vector<std::vector<double>>& values) {
-  std::vector<std::string> header{"time_s"};
-  const std::size_t n = values.empty() ? 0 : values.front().size();
-  for (std::size_t i = 0; i < n; ++i) header.push_back(prefix + std::to_string(i));
-  io::CsvWriter csv(out.file(name), header);
-  std::vector<double> row(n + 1);
-  for (std::size_t k = 0; k < time.size(); ++k) {
-    row[0] = time[k];
-    std::copy(values[k].begin(), values[k].end(), row.begin() + 1);
-    csv.row(row);
-  }
-  csv.close();
-}
 
 std::string plot_script(const std::string& title, int central_sleeper) {
   std::ostringstream gp;
@@ -66,8 +52,8 @@ int run_simulate(int argc, char** argv) {
   const coupled::SimulationResult r = coupled::simulate(study);
 
   io::OutputDir out(args.output);
-  write_table(out, "ground_forces.csv", "sleeper_", r.time_s, r.ground_force_n);
-  write_table(out, "contact_forces.csv", "wheelset_", r.time_s, r.contact_force_n);
+  campaign::write_time_table(out.file("ground_forces.csv"), "sleeper_", r.time_s, r.ground_force_n);
+  campaign::write_time_table(out.file("contact_forces.csv"), "wheelset_", r.time_s, r.contact_force_n);
   if (plot) cli::plot(out, "simulate", "simulation", plot_script(study.title, study.require_track().sleepers / 2));
   out.commit();
   std::cout << "simulate: " << r.steps << " steps, " << r.time_s.size() << " samples, static equilibrium in "

@@ -205,9 +205,8 @@ Figure fig14(const Plan& p, const CampaignResult& r, const fs::path& dir) {
   write_columns(dir / "fig14_force_spectra.csv", header, cols);
   std::ostringstream gp;
   gp << kHead << "set output 'fig14_force_spectra.png'\n"
-     << "set title " << q("Spectrum of the central ground force (paper Fig. 14): f_c = v/b = " + report_number(g.carriage_hz()) +
-                          " Hz (dotted, harmonics), f_a = v/l_w = " + report_number(g.axle_hz()) +
-                          " Hz (dashed), odd multiples of f_a/2 (red, suppressed)") << "\n"
+     << "set title " << q("Central ground force spectrum (Fig. 14): f_c = v/b = " + report_number(g.carriage_hz()) +
+                          " Hz and harmonics dotted, f_a = v/l_w = " + report_number(g.axle_hz()) + " Hz dashed, odd f_a/2 red") << "\n"
      << "set xlabel 'frequency [Hz]'\nset ylabel 'amplitude [kN]'\nset xrange [0:" << f_max << "]\n";
   if (g.carriage_hz() > 0) {
     for (double f = g.carriage_hz(); f <= f_max; f += g.carriage_hz())

@@ -9,6 +9,7 @@
 #include <mutex>
 
 #include <railvib/analysis/vibration_metrics.hpp>
+#include <railvib/campaign/case_files.hpp>
 #include <railvib/campaign/spectral_peak.hpp>
 #include <railvib/core/parallel.hpp>
 #include <railvib/io/csv.hpp>
@@ -24,56 +25,11 @@ using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
-void write_series(const fs::path& file, const std::string& prefix, const std::vector<double>& time,
-                  const std::vector<std::vector<double>>& by_sample) {
-  std::vector<std::string> header{"time_s"};
-  const std::size_t n = by_sample.empty() ? 0 : by_sample.front().size();
-  for (std::size_t i = 0; i < n; ++i) header.push_back(prefix + std::to_string(i));
-  io::CsvWriter csv(file, header);
-  std::vector<double> row(n + 1);
-  for (std::size_t k = 0; k < time.size(); ++k) {
-    row[0] = time[k];
-    std::copy(by_sample[k].begin(), by_sample[k].end(), row.begin() + 1);
-    csv.row(row);
-  }
-  csv.close();
-}
-
-void write_receptance(const fs::path& file, const ConfigurationReceptance& r) {
-  io::CsvWriter csv(file, {"frequency_hz", "direct_re", "direct_im", "cross_re", "cross_im"});
-  for (std::size_t i = 0; i < r.frequency_hz.size(); ++i) {
-    const auto d = r.receptance.direct_m_per_n[i], c = r.receptance.cross_m_per_n[i];
-    if (!std::isfinite(d.real()) || !std::isfinite(c.real())) {
-      throw NumericalError("receptance is not finite at " + io::format_number(r.frequency_hz[i]) + " Hz");
-    }
-    csv.row({r.frequency_hz[i], d.real(), d.imag(), c.real(), c.imag()});
-  }
-  csv.close();
-}
-
-std::string receiver_column(double d) { return "receiver_" + io::format_number(d) + "m"; }
-
 // The free-field files of `railvib freefield`.
 void write_free_field(const fs::path& dir, const CaseResult& c) {
-  std::vector<std::string> header{"time_s"};
-  for (double d : c.receivers_m) header.push_back(receiver_column(d));
-  io::CsvWriter v(dir / "ground_velocity.csv", header);
-  std::vector<double> row(header.size());
-  for (std::size_t i = 0; i < c.time_s.size(); ++i) {
-    row[0] = c.time_s[i];
-    for (std::size_t j = 0; j < c.velocity_m_s.size(); ++j) row[j + 1] = c.velocity_m_s[j][i];
-    v.row(row);
-  }
-  v.close();
-  io::CsvWriter m(dir / "metrics.csv", {"receiver_m", "ppv_m_s", "kb_fmax"});
-  for (std::size_t j = 0; j < c.receivers_m.size(); ++j) m.row({c.receivers_m[j], c.ppv_m_s[j], c.kb_fmax[j]});
-  m.close();
-  if (c.has_fits) {
-    io::CsvWriter a(dir / "attenuation.csv", {"quantity", "A", "n", "r2"});
-    a.row("ppv_m_s", {c.ppv_fit.A, c.ppv_fit.n, c.ppv_fit.r2});
-    a.row("kb_fmax", {c.kb_fit.A, c.kb_fit.n, c.kb_fit.r2});
-    a.close();
-  }
+  write_ground_velocity(dir / "ground_velocity.csv", c.time_s, c.receivers_m, c.velocity_m_s);
+  write_receiver_metrics(dir / "metrics.csv", c.receivers_m, c.ppv_m_s, c.kb_fmax);
+  if (c.has_fits) write_attenuation(dir / "attenuation.csv", c.ppv_fit, c.kb_fit);
 }
 
 // The ground-force reductions of a run.
@@ -200,7 +156,7 @@ CampaignResult run_plan(const Plan& plan, const fs::path& folder, const RunOptio
       auto& r = *j.result;
       r.frequency_hz = (j.study->receptance ? *j.study->receptance : ReceptanceConfig{}).frequencies_hz();
       r.receptance = track::track_receptance(model, r.frequency_hz, 1);
-      if (!j.file.empty()) write_receptance(j.file, r);
+      if (!j.file.empty()) write_receptance(j.file, r.frequency_hz, r.receptance);
       clock.report(static_cast<double>(++done) / static_cast<double>(jobs.size()));
     });
   }
@@ -239,14 +195,14 @@ CampaignResult run_plan(const Plan& plan, const fs::path& folder, const RunOptio
       spectral_lines(c);
       const fs::path dir = folder / k.folder;
       if (k.sample.smooth || k.folder == plan.point_folder(k.configuration, k.point)) {
-        write_series(dir / "ground_forces.csv", "sleeper_", r.time_s, r.ground_force_n);
+        write_time_table(dir / "ground_forces.csv", "sleeper_", r.time_s, r.ground_force_n);
       } else {
         // Further samples keep the central sleeper only (160 columns per sample add up).
         io::CsvWriter csv(dir / "central_force.csv", {"time_s", "sleeper_" + std::to_string(c.central_sleeper)});
         for (std::size_t s = 0; s < c.time_s.size(); ++s) csv.row({c.time_s[s], c.central_force_n[s]});
         csv.close();
       }
-      write_series(dir / "contact_forces.csv", "wheelset_", r.time_s, r.contact_force_n);
+      write_time_table(dir / "contact_forces.csv", "wheelset_", r.time_s, r.contact_force_n);
       forces[i] = coupled::to_ground_forces(r);
     });
   }

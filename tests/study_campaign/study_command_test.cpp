@@ -182,7 +182,7 @@ TEST_CASE("bad campaign files: an error naming the file and the key, a non-zero 
       {"seeds = 0", head + "seeds = 0\n" + conf, "seeds: must be 1"},
       {"a sweep over an unknown key", head + conf + "[sweep]\nvehicle.sped_kmh = [100, 200]\n", "sweep.vehicle.sped_kmh: value 100"},
       {"a sweep value of the wrong type", head + conf + "[sweep]\nvehicle.speed_kmh = [\"fast\"]\n",
-       "sweep.vehicle.speed_kmh: value \"fast\""},
+       "sweep.vehicle.speed_kmh: value 'fast'"},
       {"a sweep over numbers and strings", head + conf + "[sweep]\nvehicle.speed_kmh = [100, \"fast\"]\n",
        "sweep.vehicle.speed_kmh: must be an array of numbers or an array of strings"},
   };
