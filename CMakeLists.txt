@@ -53,7 +53,7 @@ set_target_properties(railvib_all PROPERTIES EXPORT_NAME railvib)
 target_include_directories(railvib_all INTERFACE
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(railvib_all INTERFACE railvib_core railvib_analysis railvib_propagation)
+target_link_libraries(railvib_all INTERFACE railvib_core railvib_analysis railvib_propagation railvib_campaign)
 install(TARGETS railvib_all EXPORT railvibTargets)
 install(FILES include/railvib/railvib.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/railvib)
 add_subdirectory(foundations)
