@@ -46,6 +46,7 @@ include(RailvibPlugin)
 add_subdirectory(core)
 add_subdirectory(analysis)
 add_subdirectory(propagation)
+add_subdirectory(campaign)
 # railvib::railvib: every library and the facade header <railvib/railvib.hpp>.
 add_library(railvib_all INTERFACE)
 add_library(railvib::railvib ALIAS railvib_all)
@@ -53,7 +54,7 @@ set_target_properties(railvib_all PROPERTIES EXPORT_NAME railvib)
 target_include_directories(railvib_all INTERFACE
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(railvib_all INTERFACE railvib_core railvib_analysis railvib_propagation)
+target_link_libraries(railvib_all INTERFACE railvib_core railvib_analysis railvib_propagation railvib_campaign)
 install(TARGETS railvib_all EXPORT railvibTargets)
 install(FILES include/railvib/railvib.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/railvib)
 add_subdirectory(foundations)

@@ -1,15 +1,22 @@
 #include <railvib/propagation/free_field.hpp>
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <functional>
 #include <memory>
+#include <sstream>
 #include <numbers>
 
 #include <railvib/analysis/fft.hpp>
 #include <railvib/core/checks.hpp>
 #include <railvib/core/parallel.hpp>
 #include <railvib/soil/greens.hpp>
+#include <railvib/version.hpp>
 
 namespace railvib::propagation {
 
@@ -50,6 +57,24 @@ void FreeFieldOptions::validate() const {
 FreeFieldModel::FreeFieldModel(Site site, std::vector<int> sleepers, std::size_t samples, double dt_s,
                                FreeFieldOptions options)
     : site_(std::move(site)), sleepers_(std::move(sleepers)), samples_(samples), dt_(dt_s), options_(options) {
+  size_grids();
+  compute_transfer_functions();
+}
+
+FreeFieldModel::FreeFieldModel(Site site, std::vector<int> sleepers, std::size_t samples, double dt_s,
+                               FreeFieldOptions options, const std::filesystem::path& cache_dir)
+    : site_(std::move(site)), sleepers_(std::move(sleepers)), samples_(samples), dt_(dt_s), options_(options) {
+  size_grids();
+  const std::string key = cache_key();
+  char name[40];
+  std::snprintf(name, sizeof name, "freefield-%016zx.bin", std::hash<std::string>{}(key));
+  const auto file = cache_dir / name;
+  if (read_cache(file)) return;
+  compute_transfer_functions();
+  write_cache(file);
+}
+
+void FreeFieldModel::size_grids() {
   site_.validate();
   options_.validate();
   if (samples_ < 2 || !(dt_ > 0) || !std::isfinite(dt_)) {
@@ -67,7 +92,9 @@ FreeFieldModel::FreeFieldModel(Site site, std::vector<int> sleepers, std::size_t
   Lc_ = even_fast_size(2 * (M_ + 1));
   Lf_ = q_ * Lc_;
   K_ = static_cast<std::size_t>(std::floor(f_max_ / df_));
+}
 
+void FreeFieldModel::compute_transfer_functions() {
   const std::size_t S = sleepers_.size(), R = site_.receivers_m.size();
   std::vector<std::array<double, 2>> points;
   points.reserve(S * R);
@@ -85,12 +112,63 @@ FreeFieldModel::FreeFieldModel(Site site, std::vector<int> sleepers, std::size_t
   });
 }
 
+std::string FreeFieldModel::cache_key() const {
+  std::ostringstream k;
+  k.precision(17);
+  k << "railvib " << kVersion << " free-field transfer functions, format 1\nlayers";
+  for (const auto& l : site_.layers) k << ' ' << l.thickness_m << ' ' << l.E_pa << ' ' << l.nu << ' ' << l.rho_kg_m3 << ' ' << l.damping;
+  k << "\nfootprint " << site_.footprint.length_m << ' ' << site_.footprint.width_m << "\nspacing " << site_.spacing_m
+    << "\ncentral " << site_.central_sleeper << "\nreceivers";
+  for (double r : site_.receivers_m) k << ' ' << r;
+  k << "\nsleepers";
+  for (int s : sleepers_) k << ' ' << s;
+  k << "\ngrid " << dfc_ << ' ' << M_ << "\ntolerance " << options_.tolerance << "\n";
+  return k.str();
+}
+
+bool FreeFieldModel::read_cache(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) return false;
+  const std::string key = cache_key();
+  std::string stored(key.size(), '\0');
+  in.read(stored.data(), static_cast<std::streamsize>(stored.size()));
+  if (!in || stored != key) return false;
+  const std::size_t P = sleepers_.size() * site_.receivers_m.size();
+  std::vector<std::vector<Complex>> h(P, std::vector<Complex>(M_ + 1));
+  for (auto& row : h) in.read(reinterpret_cast<char*>(row.data()), static_cast<std::streamsize>(row.size() * sizeof(Complex)));
+  if (!in || in.peek() != std::char_traits<char>::eof()) return false;
+  Hc_ = std::move(h);
+  from_cache_ = true;
+  return true;
+}
+
+void FreeFieldModel::write_cache(const std::filesystem::path& file) const {
+  std::error_code ec;
+  std::filesystem::create_directories(file.parent_path(), ec);
+  auto tmp = file;
+  tmp += ".partial-" + std::to_string(::getpid());
+  {
+    std::ofstream out(tmp, std::ios::binary);
+    const std::string key = cache_key();
+    out.write(key.data(), static_cast<std::streamsize>(key.size()));
+    for (const auto& row : Hc_) out.write(reinterpret_cast<const char*>(row.data()), static_cast<std::streamsize>(row.size() * sizeof(Complex)));
+    if (!out) {
+      std::filesystem::remove(tmp, ec);
+      return;
+    }
+  }
+  std::filesystem::rename(tmp, file, ec);
+  if (ec) std::filesystem::remove(tmp, ec);
+}
+
 bool FreeFieldModel::fits(const soil::GroundForces& forces) const {
   return forces.sleeper == sleepers_ && forces.time_s.size() == samples_ && forces.force_n.size() == sleepers_.size() &&
          std::abs(forces.dt_s() - dt_) <= 1e-9 * dt_;
 }
 
-FreeFieldResult FreeFieldModel::velocity(const soil::GroundForces& forces) const {
+FreeFieldResult FreeFieldModel::velocity(const soil::GroundForces& forces) const { return velocity(forces, options_.threads); }
+
+FreeFieldResult FreeFieldModel::velocity(const soil::GroundForces& forces, int threads) const {
   if (!fits(forces)) {
     throw InputError("FreeFieldModel", "the forces do not fit this model (other sleepers, length or time step)");
   }
@@ -107,34 +185,29 @@ FreeFieldResult FreeFieldModel::velocity(const soil::GroundForces& forces) const
     F[s] = analysis::fourier_transform(x, dt, n_fft_).values;
   }
 
-  // 3. Interpolate each pair onto the fine grid and superpose. Each worker
-  // sums its own pairs (interleaved) into its partial spectra; the partials
-  // are added in worker order below.
-  const int workers = worker_count(options_.threads, S * R);
-  std::vector<std::vector<std::vector<Complex>>> partial(
-      static_cast<std::size_t>(workers), std::vector<std::vector<Complex>>(R, std::vector<Complex>(K + 1, 0.0)));
-  struct Ffts {
-    analysis::RealFft small, big;
-  };
-  std::vector<std::unique_ptr<Ffts>> ffts(static_cast<std::size_t>(workers));
-  parallel_for(S * R, workers, Schedule::interleaved, [&](std::size_t p, int t) {
-    auto& fw = ffts[static_cast<std::size_t>(t)];
-    if (!fw) fw = std::make_unique<Ffts>(Ffts{analysis::RealFft(Lc), analysis::RealFft(Lf)});
-    auto& U = partial[static_cast<std::size_t>(t)];
-    auto cb = fw->small.complex_buffer();
-    std::fill(cb.begin(), cb.end(), Complex(0));
-    for (std::size_t m = 0; m <= M; ++m) cb[m] = Hc_[p][m];
-    fw->small.inverse();
-    const auto h = fw->small.real_buffer();
-    auto rb = fw->big.real_buffer();
-    std::fill(rb.begin(), rb.end(), 0.0);
-    const double scale = 1.0 / static_cast<double>(Lc);
-    for (std::size_t i = 0; i < Lc / 2; ++i) rb[i] = h[i] * scale;
-    for (std::size_t i = Lc / 2; i < Lc; ++i) rb[Lf - Lc + i] = h[i] * scale;
-    fw->big.forward();
-    const auto Hf = fw->big.complex_buffer();
-    const std::size_t s = p / R, j = p % R;
-    for (std::size_t k = 0; k <= K; ++k) U[j][k] += Hf[k] * F[s][k];
+  // 3. Interpolate each pair onto the fine grid and superpose. A receiver's
+  // sum runs over the sleepers in order on one worker, so the result does
+  // not depend on the number of workers.
+  const int workers = worker_count(threads, R);
+  std::vector<std::vector<Complex>> U(R, std::vector<Complex>(K + 1, 0.0));
+  parallel_for(R, workers, Schedule::interleaved, [&](std::size_t j, int) {
+    analysis::RealFft small(Lc), big(Lf);
+    for (std::size_t s = 0; s < S; ++s) {
+      const std::size_t p = s * R + j;
+      auto cb = small.complex_buffer();
+      std::fill(cb.begin(), cb.end(), Complex(0));
+      for (std::size_t m = 0; m <= M; ++m) cb[m] = Hc_[p][m];
+      small.inverse();
+      const auto h = small.real_buffer();
+      auto rb = big.real_buffer();
+      std::fill(rb.begin(), rb.end(), 0.0);
+      const double scale = 1.0 / static_cast<double>(Lc);
+      for (std::size_t i = 0; i < Lc / 2; ++i) rb[i] = h[i] * scale;
+      for (std::size_t i = Lc / 2; i < Lc; ++i) rb[Lf - Lc + i] = h[i] * scale;
+      big.forward();
+      const auto Hf = big.complex_buffer();
+      for (std::size_t k = 0; k <= K; ++k) U[j][k] += Hf[k] * F[s][k];
+    }
   });
 
   FreeFieldResult out;
@@ -150,8 +223,7 @@ FreeFieldResult FreeFieldModel::velocity(const soil::GroundForces& forces) const
     V.n_fft = n_fft_;
     V.values.assign(n_fft_ / 2 + 1, 0.0);
     for (std::size_t k = 1; k <= K; ++k) {
-      Complex u = 0;
-      for (const auto& part : partial) u += part[j][k];
+      const Complex u = U[j][k];
       const double f = static_cast<double>(k) * df;
       const double w = f <= 0.9 * f_max ? 1.0 : 0.5 * (1 + std::cos(kPi * (f - 0.9 * f_max) / (0.1 * f_max)));
       V.values[k] = Complex(0, -2 * kPi * f) * u * w;
