@@ -147,7 +147,7 @@ TEST_CASE("Simulations refuse what they cannot do, naming the key", "[coupled]")
   };
   CHECK_THAT(err(study_text(), {"simulation.output_dt=1.5e-3"}), Contains("simulation.output_dt: must be a whole multiple of dt"));
   CHECK_THAT(err(study_text(), {"foundation.model=winkler", "foundation.mass=0", "foundation.k_coupling=0"}),
-             Contains("unknown key"));
+             Contains("`c_coupling` is not a key of [foundation]"));
   const std::string massless = study_text();
   auto winkler = massless;
   const auto b = winkler.find("[foundation]"), e = winkler.find("[vehicle]");

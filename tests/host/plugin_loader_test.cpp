@@ -138,7 +138,7 @@ TEST_CASE("Foundation parameters are checked by the plugin, unknown keys by the 
   const PluginLoader loader;
   auto p = testing::mevergnies_clm();
   p.set("kk", 1.0, {"study.toml", 7, 1});
-  CHECK_THROWS_WITH(loader.make_foundation("clm", p), Contains("study.toml:7:1: foundation.kk: unknown key"));
+  CHECK_THROWS_WITH(loader.make_foundation("clm", p), Contains("study.toml:7:1: foundation.kk: `kk` is not a key of [foundation]; did you mean `k`?"));
 
   auto active = testing::mevergnies_clm();
   active.set("c_coupling", -200e3, {"study.toml", 9, 1});

@@ -185,5 +185,5 @@ TEST_CASE("Integrator parameters are checked", "[integrators]") {
   CHECK_THROWS_WITH(make("newmark", {{"gamma", 0.4}}), Contains("simulation.newmark.gamma") && Contains("unstable"));
   CHECK_THROWS_WITH(make("hht", {{"alpha", -0.5}}), Contains("alpha: must be in [-1/3, 0]"));
   CHECK_THROWS_WITH(make("dopri5", {{"rel_tolerance", -1}}), Contains("must be > 0"));
-  CHECK_THROWS_WITH(make("rk4", {{"order", 4}}), Contains("simulation.rk4.order: unknown key"));
+  CHECK_THROWS_WITH(make("rk4", {{"order", 4}}), Contains("simulation.rk4.order: `order` is not a key of [simulation.rk4] (it takes no keys)"));
 }

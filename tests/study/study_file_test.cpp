@@ -66,12 +66,30 @@ TEST_CASE("The Mévergnies examples load with the values of the paper's Table 3"
 
 TEST_CASE("An unknown key is an error at its line", "[study]") {
   const std::string text = replace(example("clm.toml"), "elements_per_bay = 2", "elements_per_bay = 2\nsleeperz = 3");
-  CHECK_THAT(error_of(text), Contains("s.toml:" + std::to_string(line_of(text, "sleeperz")) + ":1: track.sleeperz: unknown key"));
+  CHECK_THAT(error_of(text), Contains("s.toml:" + std::to_string(line_of(text, "sleeperz")) + ":1: track.sleeperz: `sleeperz` is not a key of [track]; did you mean `sleepers`?"));
+}
+
+TEST_CASE("A misspelt key is reported before the key it stands for is missing", "[study]") {
+  // The example: `sleeper_count` for `sleepers` (so `sleepers` is missing).
+  const std::string text = replace(example("clm.toml"), "sleepers = 160", "sleeper_count = 160");
+  CHECK_THAT(error_of(text), Contains("s.toml:" + std::to_string(line_of(text, "sleeper_count")) +
+                                      ":1: track.sleeper_count: `sleeper_count` is not a key of [track]; did you mean `sleepers`?"));
+  // In a sub-table, and a section name: the nearest of the same kind.
+  CHECK_THAT(error_of(replace(example("clm.toml"), "rho = 7850", "rh0 = 7850")),
+             Contains("track.rail.rh0: `rh0` is not a key of [track.rail]; did you mean `rho`?"));
+  CHECK_THAT(error_of(replace(example("clm.toml"), "[receptance]", "[receptence]")),
+             Contains("`receptence` is not a key of the top level; did you mean `receptance`?"));
+  // The first unknown key in the file is the one reported, whatever the section.
+  const std::string two = replace(replace(example("clm.toml"), "k = 47e6", "kk = 47e6"), "f_step = 0.5", "f_stepp = 0.5");
+  CHECK_THAT(error_of(two), Contains("track.ballast.kk"));
+  // Nothing near: the message lists the table's keys.
+  CHECK_THAT(error_of(replace(example("clm.toml"), "f_step = 0.5", "zzzzzz = 0.5")),
+             Contains("`zzzzzz` is not a key of [receptance] (its keys: f_min, f_max, f_step)"));
 }
 
 TEST_CASE("An unknown section is an error", "[study]") {
   const std::string text = example("clm.toml") + "\n[trak]\nsleepers = 3\n";
-  CHECK_THAT(error_of(text), Contains("s.toml:" + std::to_string(line_of(text, "[trak]")) + ":2: trak: unknown key"));
+  CHECK_THAT(error_of(text), Contains("s.toml:" + std::to_string(line_of(text, "[trak]")) + ":2: trak: `trak` is not a key of the top level; did you mean `track`?"));
 }
 
 TEST_CASE("Wrong types, unphysical and out-of-range values are errors", "[study]") {
@@ -95,11 +113,11 @@ TEST_CASE("A TOML syntax error names the line", "[study]") {
 
 TEST_CASE("Command-line overrides (--set) change any key and are named in errors", "[study]") {
   const std::string base = example("clm.toml");
-  CHECK_THAT(error_of(base, {"foundation.model=winkler"}), Contains("foundation.c_coupling: unknown key"));
+  CHECK_THAT(error_of(base, {"foundation.model=winkler"}), Contains("foundation.c_coupling: `c_coupling` is not a key of [foundation]"));
   CHECK(parse_study(base, "s.toml", {"track.sleepers=80"}).track->sleepers == 80);
   CHECK(parse_study(base, "s.toml", {"receptance.f_step=2.0"}).receptance->frequencies_hz().size() == 100);
   CHECK_THAT(error_of(base, {"track.spacing=-1"}), Contains("--set track.spacing: track.spacing: must be > 0"));
-  CHECK_THAT(error_of(base, {"track.foo=1"}), Contains("--set track.foo: track.foo: unknown key"));
+  CHECK_THAT(error_of(base, {"track.foo=1"}), Contains("--set track.foo: track.foo: `foo` is not a key of [track]"));
   CHECK_THAT(error_of(base, {"nokey"}), Contains("expected key=value"));
 }
 

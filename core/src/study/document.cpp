@@ -1,5 +1,6 @@
 #include <railvib/study/document.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -8,6 +9,8 @@
 #include <sstream>
 
 #include <toml++/toml.h>
+
+#include <railvib/core/keys.hpp>
 
 namespace railvib::study {
 namespace fs = std::filesystem;
@@ -316,15 +319,107 @@ Parameters Table::parameters(const std::vector<std::string>& skip) const {
   return p;
 }
 
+namespace {
+
+bool names_table(const toml::node& n) {
+  if (n.is_table()) return true;
+  const auto* a = n.as_array();
+  return a != nullptr && !a->empty() && a->is_array_of_tables();
+}
+
+// "[track.rail]" for a table, "soil.layers[1]" for a table of an array,
+// "the top level" for the root.
+std::string table_label(const std::string& name) {
+  if (name.empty()) return "the top level";
+  if (name.find('[') != std::string::npos) return name;
+  return "[" + name + "]";
+}
+
+}  // namespace
+
+KeySchema KeySchema::under(const std::string& prefix) const {
+  KeySchema out;
+  for (const auto& e : tables) out.tables.push_back({e.path.empty() ? prefix : prefix + "." + e.path, e.keys});
+  return out;
+}
+
+void Table::check_keys(const KeySchema& schema) const {
+  struct Found {
+    const toml::table* table;
+    std::string name;
+  };
+  struct Unknown {
+    SourceLocation where;
+    std::string key;
+    std::string reason;
+  };
+  std::vector<Unknown> unknown;
+  const std::string file = doc_->file_.string();
+  for (const auto& entry : schema.tables) {
+    // The tables at this entry's path.
+    std::vector<Found> at{{as_table(node_), name_}};
+    std::stringstream ss(entry.path);
+    std::string part;
+    while (!entry.path.empty() && std::getline(ss, part, '.')) {
+      const bool each = part.size() > 2 && part.compare(part.size() - 2, 2, "[]") == 0;
+      const std::string key = each ? part.substr(0, part.size() - 2) : part;
+      std::vector<Found> next;
+      for (const auto& f : at) {
+        const toml::node* n = f.table->get(key);
+        const std::string name = f.name.empty() ? key : f.name + "." + key;
+        if (n == nullptr) continue;
+        if (!each) {
+          if (const auto* t = n->as_table()) next.push_back({t, name});
+        } else if (const auto* a = n->as_array()) {
+          for (std::size_t i = 0; i < a->size(); ++i)
+            if (const auto* t = a->get(i)->as_table()) next.push_back({t, name + "[" + std::to_string(i) + "]"});
+        }
+      }
+      at = std::move(next);
+    }
+    std::vector<keys::Candidate> valid;
+    bool any_table = false;
+    for (const auto& k : entry.keys) {
+      if (k == "*") {
+        any_table = true;
+        continue;
+      }
+      const std::string sub = entry.path.empty() ? k : entry.path + "." + k;
+      bool is_table = false;
+      for (const auto& e : schema.tables) is_table = is_table || e.path == sub || e.path == sub + "[]";
+      valid.push_back({k, is_table});
+    }
+    for (const auto& f : at) {
+      for (const auto& [k, node] : *f.table) {
+        const std::string key(k.str());
+        const bool is_table = names_table(node);
+        if (std::find(entry.keys.begin(), entry.keys.end(), key) != entry.keys.end()) continue;
+        if (any_table && is_table) continue;
+        unknown.push_back({key_location(*doc_->impl_, file, k, &node), f.name.empty() ? key : f.name + "." + key,
+                           keys::unknown_key_reason(key, is_table, table_label(f.name), valid)});
+      }
+    }
+  }
+  if (unknown.empty()) return;
+  // The first in the file (--set overrides, line 0, first of all).
+  const auto first = std::min_element(unknown.begin(), unknown.end(), [](const Unknown& a, const Unknown& b) {
+    return std::pair(a.where.line, a.where.column) < std::pair(b.where.line, b.where.column);
+  });
+  throw InputError(first->where, first->key, first->reason);
+}
+
 void Table::finish() const {
   const auto& used = doc_->impl_->used[as_table(node_)];
   for (const auto& [k, node] : *as_table(node_)) {
     const std::string key(k.str());
     if (used.count(key) == 0) {
-      std::string known;
-      for (const auto& u : used) known += (known.empty() ? "" : ", ") + u;
+      std::vector<keys::Candidate> valid;
+      for (const auto& u : used) {
+        const toml::node* n = as_table(node_)->get(u);
+        valid.push_back({u, n != nullptr && names_table(*n)});
+      }
       throw InputError(key_location(*doc_->impl_, doc_->file_.string(), k, &node), qualified(key),
-                       "unknown key" + (known.empty() ? std::string() : " (known here: " + known + ")"));
+                       keys::unknown_key_reason(key, names_table(node), table_label(name_), valid));
     }
   }
 }

@@ -23,7 +23,14 @@ const detail::FieldKeys kIrregularityKeys{"IrregularityConfig",
 
 }  // namespace
 
+const KeySchema& irregularity_keys() {
+  static const KeySchema k{{{"", {"kind", "fra_class", "wavelength_min", "wavelength_max", "components", "seed", "file", "defects"}},
+                            {"defects[]", {"x", "length", "amplitude"}}}};
+  return k;
+}
+
 IrregularityConfig read_irregularity(const Table& t, const Document& doc) {
+  t.check_keys(irregularity_keys());
   IrregularityConfig c;
   const std::string kind = t.string_or("kind", "none");
   if (kind == "none") c.kind = IrregularityConfig::Kind::none;

@@ -7,7 +7,14 @@ namespace railvib::study {
 const detail::FieldKeys kOptionsKeys{
     "Options", {{"dt_s", "dt"}, {"output_dt_s", "output_dt"}, {"start_x_m", "start_x"}, {"duration_s", "duration"}}};
 
+// "*": the integrator's own table, [simulation.<integrator>], checked by its plugin.
+const KeySchema& simulation_keys() {
+  static const KeySchema k{{{"", {"integrator", "dt", "output_dt", "start_x", "duration", "*"}}}};
+  return k;
+}
+
 SimulationConfig read_simulation(const Table& t) {
+  t.check_keys(simulation_keys());
   SimulationConfig c;
   c.integrator = t.string_or("integrator", c.integrator);
   c.where_integrator = t.where("integrator");

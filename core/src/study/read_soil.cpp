@@ -21,7 +21,14 @@ const detail::FieldKeys kSoilKeys{"SoilConfig",
 
 }  // namespace
 
+const KeySchema& soil_keys() {
+  static const KeySchema k{{{"", {"layers", "receivers", "greens_frequencies", "greens_distances"}},
+                            {"layers[]", {"thickness", "E", "nu", "rho", "damping"}}}};
+  return k;
+}
+
 SoilConfig read_soil(const Table& t) {
+  t.check_keys(soil_keys());
   SoilConfig c;
   c.where = t.where("layers");
   const auto layers = t.tables("layers");

@@ -31,7 +31,17 @@ const detail::FieldKeys kTrackKeys{
 
 }  // namespace
 
+const KeySchema& track_keys() {
+  static const KeySchema k{{{"", {"sleepers", "spacing", "elements_per_bay", "transition_sleepers", "rail", "railpad", "sleeper", "ballast"}},
+                            {"rail", {"E", "I", "rho", "A"}},
+                            {"railpad", {"k", "c"}},
+                            {"sleeper", {"mass", "length", "width"}},
+                            {"ballast", {"k", "c"}}}};
+  return k;
+}
+
 track::TrackConfig read_track(const Table& t) {
+  t.check_keys(track_keys());
   track::TrackConfig c;
   c.sleepers = saturated(t.integer("sleepers"));
   c.spacing_m = t.number("spacing");

@@ -40,7 +40,28 @@ std::string read_name(const Table& t, std::map<std::string, std::string>& seen, 
 
 }  // namespace
 
+const KeySchema& composition_keys() {
+  static const KeySchema k{{{"", {"name", "bogie_types", "carbodies", "bogies"}},
+                            {"bogie_types[]", {"name", "mass", "pitch_inertia", "wheelset_mass", "wheelsets", "primary", "secondary"}},
+                            {"bogie_types[].primary", {"k", "c"}},
+                            {"bogie_types[].secondary", {"k", "c"}},
+                            {"carbodies[]", {"name", "mass", "pitch_inertia", "x"}},
+                            {"bogies[]", {"name", "type", "x", "carbodies"}}}};
+  return k;
+}
+
+const KeySchema& vehicle_keys() {
+  static const KeySchema k = [] {
+    KeySchema s{{{"", {"model", "speed_kmh", "wheel_radius", "hertz_constant", "wheel_profile_radius", "rail_head_radius",
+                       "young_modulus", "poisson_ratio", "preset", "composition_file", "composition"}}}};
+    for (auto& e : composition_keys().under("composition").tables) s.tables.push_back(e);
+    return s;
+  }();
+  return k;
+}
+
 Composition read_composition(const Table& t, double wheel_radius_m) {
+  t.check_keys(composition_keys());
   Composition c;
   c.name = t.string_or("name", "");
   std::map<std::string, std::string> types_seen, names_seen;
@@ -111,6 +132,7 @@ Composition read_composition(const Table& t, double wheel_radius_m) {
 }
 
 VehicleConfig read_vehicle(const Table& t, const Document& doc) {
+  t.check_keys(vehicle_keys());
   VehicleConfig c;
   c.where = t.where();
   const std::string model = t.string_or("model", "C");

@@ -40,10 +40,28 @@ ReceptanceConfig read_receptance(const study::Table& t) {
   return r;
 }
 
+// The whole file's keys; [foundation] below its `model` belongs to the plugin.
+const study::KeySchema& study_keys() {
+  static const study::KeySchema k = [] {
+    study::KeySchema s{{{"", {"format", "title", "plugin_path", "track", "foundation", "receptance", "vehicle", "soil",
+                              "irregularity", "simulation"}},
+                        {"receptance", {"f_min", "f_max", "f_step"}}}};
+    for (const auto& [name, section] : {std::pair{"track", &study::track_keys()}, std::pair{"vehicle", &study::vehicle_keys()},
+                                        std::pair{"soil", &study::soil_keys()}, std::pair{"irregularity", &study::irregularity_keys()},
+                                        std::pair{"simulation", &study::simulation_keys()}})
+      for (auto& e : section->under(name).tables) s.tables.push_back(e);
+    return s;
+  }();
+  return k;
+}
+
 Study read(std::shared_ptr<study::Document> doc) {
   Study s;
   s.document = doc;
   const study::Table root = doc->root();
+  // Every key of the file first: a typo is reported as such, not as the key it
+  // stands for being missing.
+  root.check_keys(study_keys());
   const auto format = root.integer("format");
   if (format != 1) root.fail("format", "unsupported study format " + std::to_string(format) + " (this railvib reads format 1)");
   s.title = root.string_or("title", doc->file().stem().string());

@@ -2,7 +2,9 @@
 // Parameters: one flat section of a study file (e.g. [foundation]) as a
 // plugin sees it. Values remember where they came from, reads are typed and
 // checked, and after construction the host asks whether every key was used
-// (an unknown key is an error, reported at its own line).
+// (an unknown key is an error, reported at its own line with the nearest
+// key the plugin asked for, core/keys.hpp). A plugin that states its keys
+// first (expect_keys) has a typo reported before any "missing" error.
 #include <cmath>
 #include <cstdint>
 #include <map>
@@ -14,6 +16,7 @@
 #include <vector>
 
 #include <railvib/core/error.hpp>
+#include <railvib/core/keys.hpp>
 
 namespace railvib {
 
@@ -35,6 +38,22 @@ class Parameters {
   }
 
   [[nodiscard]] bool has(const std::string& key) const { return entries_.count(key) != 0; }
+
+  /// States every key this section may hold; throws InputError for the first
+  /// other key (in the file's order), naming the nearest of `keys`. Call it
+  /// before reading, so that a typo (`kk = 40e6`) is not reported as the key
+  /// it stands for being missing.
+  void expect_keys(const std::vector<std::string>& keys) const {
+    for (const auto& k : keys) known_.insert(k);
+    const std::pair<const std::string, Entry>* first = nullptr;
+    for (const auto& e : entries_) {
+      if (known_.count(e.first) != 0) continue;
+      const auto& w = e.second.where;
+      if (first == nullptr || std::pair(w.line, w.column) < std::pair(first->second.where.line, first->second.where.column))
+        first = &e;
+    }
+    if (first != nullptr) throw_unknown(first->first);
+  }
   [[nodiscard]] const std::string& section() const noexcept { return section_; }
   [[nodiscard]] const std::map<std::string, Entry>& entries() const noexcept { return entries_; }
 
@@ -44,13 +63,16 @@ class Parameters {
     return as_number(key);
   }
   [[nodiscard]] double number_or(const std::string& key, double fallback) const {
+    ask(key);
     return has(key) ? as_number(key) : fallback;
   }
   [[nodiscard]] std::optional<double> optional_number(const std::string& key) const {
+    ask(key);
     if (!has(key)) return std::nullopt;
     return as_number(key);
   }
   [[nodiscard]] std::int64_t integer_or(const std::string& key, std::int64_t fallback) const {
+    ask(key);
     if (!has(key)) return fallback;
     mark(key);
     const auto& e = entries_.at(key);
@@ -58,6 +80,7 @@ class Parameters {
     fail(key, "must be an integer");
   }
   [[nodiscard]] std::string string_or(const std::string& key, const std::string& fallback) const {
+    ask(key);
     if (!has(key)) return fallback;
     mark(key);
     const auto& e = entries_.at(key);
@@ -86,20 +109,38 @@ class Parameters {
     throw InputError(where(key), qualified(key), reason);
   }
 
-  /// Throws for the first key nobody read, listing the keys that were read.
+  /// Throws for the first key nobody read, naming the nearest key that was
+  /// asked for (read, or looked up and absent).
   void require_all_used() const {
     for (const auto& [key, entry] : entries_) {
-      if (used_.count(key) == 0) {
-        std::string known;
-        for (const auto& k : used_) known += (known.empty() ? "" : ", ") + k;
-        throw InputError(entry.where, qualified(key),
-                         "unknown key" + (known.empty() ? std::string() : " (keys used here: " + known + ")"));
-      }
+      if (used_.count(key) == 0) throw_unknown(key);
     }
   }
 
+  /// The required key whose absence made the reader fail ("" if none).
+  [[nodiscard]] const std::string& missing_key() const noexcept { return missing_; }
+  /// Keys present that nobody has read so far.
+  [[nodiscard]] std::vector<std::string> unread_keys() const {
+    std::vector<std::string> out;
+    for (const auto& e : entries_)
+      if (used_.count(e.first) == 0) out.push_back(e.first);
+    return out;
+  }
+  /// The InputError for `key`, present but not one this section takes.
+  [[noreturn]] void throw_unknown(const std::string& key) const {
+    std::vector<keys::Candidate> valid;
+    for (const auto& k : known_)
+      if (k != key) valid.push_back({k, false});
+    throw InputError(where(key), qualified(key),
+                     keys::unknown_key_reason(key, false, "[" + section_ + "]", valid));
+  }
+
  private:
-  void mark(const std::string& key) const { used_.insert(key); }
+  void mark(const std::string& key) const {
+    used_.insert(key);
+    known_.insert(key);
+  }
+  void ask(const std::string& key) const { known_.insert(key); }
   double as_number(const std::string& key) const {
     mark(key);
     const auto& e = entries_.at(key);
@@ -111,6 +152,8 @@ class Parameters {
     return v;
   }
   [[noreturn]] void fail_missing(const std::string& key, const char* what) const {
+    ask(key);
+    missing_ = key;
     throw InputError(where_, qualified(key), std::string("missing: expected ") + what);
   }
 
@@ -118,6 +161,8 @@ class Parameters {
   SourceLocation where_;
   std::map<std::string, Entry> entries_;
   mutable std::set<std::string> used_;
+  mutable std::set<std::string> known_;  // asked for, present or not, and expect_keys()
+  mutable std::string missing_;
 };
 
 /// Checks used by parameter readers; each throws InputError naming the key.

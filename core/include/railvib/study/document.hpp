@@ -20,6 +20,27 @@ namespace railvib::study {
 
 class Document;
 
+/// The keys a study table and its sub-tables may hold, checked before any
+/// value is read (Table::check_keys) so that a typo is reported as the
+/// unknown key it is, with the nearest valid key, before any "missing" error.
+/// Each entry lists the keys of one table below the checked one: path "" is
+/// the table itself, "rail" its sub-table [..rail], "layers[]" every table of
+/// the array of tables `layers`. A key "*" admits any sub-table (one that a
+/// plugin checks, e.g. [simulation.newmark]). A key that names a sub-table
+/// must also be listed in its parent's keys.
+struct KeySchema {
+  struct Entry {
+    std::string path;
+    std::vector<std::string> keys;
+  };
+  std::vector<Entry> tables;
+
+  /// This schema with every path below `prefix` ("vehicle" + "composition"
+  /// → "vehicle.composition"), for composing a section's schema into the
+  /// document's.
+  [[nodiscard]] KeySchema under(const std::string& prefix) const;
+};
+
 class Table {
  public:
   [[nodiscard]] bool has(const std::string& key) const;
@@ -57,7 +78,13 @@ class Table {
   /// plugin, except `skip`. Marks them used here: the plugin host checks them.
   [[nodiscard]] Parameters parameters(const std::vector<std::string>& skip = {}) const;
 
-  /// Throws InputError for the first key of this table that nobody read.
+  /// Throws InputError for the key, among those `schema` does not admit in
+  /// this table and its sub-tables, that comes first in the file; the reason
+  /// names the nearest valid key (core/keys.hpp). Reads nothing.
+  void check_keys(const KeySchema& schema) const;
+
+  /// Throws InputError for the first key of this table that nobody read
+  /// (naming the nearest key that was read).
   void finish() const;
 
  private:

@@ -13,6 +13,16 @@
 
 namespace railvib::study {
 
+/// The keys each section may hold, paths from the section's own table
+/// (Table::check_keys). The readers check them first; load_study checks the
+/// whole file with them before reading any value.
+[[nodiscard]] const KeySchema& track_keys();
+[[nodiscard]] const KeySchema& vehicle_keys();
+[[nodiscard]] const KeySchema& composition_keys();
+[[nodiscard]] const KeySchema& soil_keys();
+[[nodiscard]] const KeySchema& irregularity_keys();
+[[nodiscard]] const KeySchema& simulation_keys();
+
 /// [track] and its sub-tables.
 [[nodiscard]] track::TrackConfig read_track(const Table& track);
 
