@@ -1,5 +1,6 @@
 #include <railvib/coupled/simulation.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -7,6 +8,7 @@
 
 #include <railvib/core/checks.hpp>
 #include <railvib/vehicle/rigid_track.hpp>
+#include <railvib/vehicle/vehicle_config.hpp>
 
 namespace railvib::coupled {
 
@@ -24,6 +26,11 @@ void Problem::validate() const {
   if (!(vehicle->speed_m_s > 0) || !std::isfinite(vehicle->speed_m_s)) {
     throw InputError("Problem.vehicle.speed_m_s", "a simulation needs a speed > 0 (build the vehicle with VehicleModelOptions::speed_m_s)");
   }
+  if (vehicle->speed_m_s > vehicle::kMaxSpeed_m_s) {
+    std::ostringstream m;
+    m << "speed " << vehicle->speed_m_s * 3.6 << " km/h is outside the physical range 0-600 km/h (rail speed record: 574.8 km/h)";
+    throw InputError("Problem.vehicle.speed_m_s", m.str());
+  }
   if (!(hertz_constant_n_m1_5 > 0) || !std::isfinite(hertz_constant_n_m1_5)) {
     throw InputError("Problem.hertz_constant_n_m1_5", "a simulation needs a Hertz constant > 0");
   }
@@ -38,6 +45,8 @@ void Options::validate() const {
   }
   if (start_x_m) checks::finite("Options.start_x_m", *start_x_m);
   if (duration_s) checks::positive("Options.duration_s", *duration_s);
+  checks::positive("Options.max_steps", max_steps);
+  checks::positive("Options.max_output_mb", max_output_mb);
 }
 
 void Options::validate(const Problem& problem) const {
@@ -45,6 +54,43 @@ void Options::validate(const Problem& problem) const {
   const Passage p = passage(problem, *this);
   if (!(p.duration_s > 0)) {
     throw InputError("Options.start_x_m", "the whole train has left the flexible track before t = 0: nothing to simulate");
+  }
+  const double v = problem.speed_m_s();
+  const double element_m = problem.track->element_length();
+  if (v * dt_s > element_m) {
+    std::ostringstream m;
+    m << "the wheels move " << v * dt_s << " m per step, more than one rail element (" << element_m
+      << " m): the moving load would skip elements; at " << v * 3.6 << " km/h dt must be at most " << element_m / v << " s";
+    throw InputError("Options.dt_s", m.str());
+  }
+  // Wheelset w covers [start + o_w, start + o_w + v·T], o_w ≤ 0 its offset behind the leading one.
+  const auto& ws = problem.vehicle->wheelsets;
+  const double lo = problem.track->flexible_begin_x(), hi = problem.track->flexible_end_x();
+  bool on_track = false;
+  for (const auto& w : ws) {
+    const double a = p.start_x_m + (w.x_m - ws.front().x_m);
+    on_track = on_track || (a + v * p.duration_s >= lo && a <= hi);
+  }
+  if (!on_track) {
+    std::ostringstream m;
+    m << "no wheel reaches the flexible track [" << lo << ", " << hi << "] m: the wheels roll over [" << p.x_begin_m << ", "
+      << p.x_end_m << "] m only, on the rigid rail (leave start_x and duration unset for a whole passage)";
+    throw InputError(start_x_m ? "Options.start_x_m" : "Options.duration_s", m.str());
+  }
+  const double steps = p.duration_s / dt_s;
+  if (steps > max_steps) {
+    std::ostringstream m;
+    m << "the run needs " << steps << " time steps (" << p.duration_s << " s at dt = " << dt_s << " s); at most " << max_steps
+      << " (raise max_steps to allow it)";
+    throw InputError("Options.duration_s", m.str());
+  }
+  const double per_sample = 8.0 * (1.0 + problem.track->sleepers() + 2.0 * static_cast<double>(ws.size()));
+  const double mb = static_cast<double>(p.samples) * per_sample / 1048576.0;
+  if (mb > max_output_mb) {
+    std::ostringstream m;
+    m << "the run would store " << p.samples << " samples (" << mb << " MB in memory, about 3 times that as CSV); at most "
+      << max_output_mb << " MB (raise output_dt, or max_output_mb to allow it)";
+    throw InputError("Options.output_dt_s", m.str());
   }
 }
 
@@ -55,7 +101,8 @@ Passage passage(const Problem& problem, const Options& o) {
   Passage p;
   p.start_x_m = o.start_x_m.value_or(problem.track->flexible_begin_x() - 10.0);
   p.duration_s = o.duration_s.value_or((problem.track->flexible_end_x() + 10.0 - (p.start_x_m - train_length)) / v);
-  p.samples = static_cast<std::size_t>(std::max(0.0, std::floor(p.duration_s / o.output_dt_s + 1e-9))) + 1;
+  // Clamped so that an absurd duration converts without overflow; validate() refuses it.
+  p.samples = static_cast<std::size_t>(std::clamp(std::floor(p.duration_s / o.output_dt_s + 1e-9), 0.0, 1e18)) + 1;
   p.x_begin_m = p.start_x_m - train_length;
   p.x_end_m = p.start_x_m + v * p.duration_s;
   return p;

@@ -5,11 +5,11 @@
 namespace railvib::study {
 
 const detail::FieldKeys kOptionsKeys{
-    "Options", {{"dt_s", "dt"}, {"output_dt_s", "output_dt"}, {"start_x_m", "start_x"}, {"duration_s", "duration"}}};
+    "Options", {{"dt_s", "dt"}, {"output_dt_s", "output_dt"}, {"start_x_m", "start_x"}, {"duration_s", "duration"}, {"max_steps", "max_steps"}, {"max_output_mb", "max_output_mb"}}};
 
 // "*": the integrator's own table, [simulation.<integrator>], checked by its plugin.
 const KeySchema& simulation_keys() {
-  static const KeySchema k{{{"", {"integrator", "dt", "output_dt", "start_x", "duration", "*"}}}};
+  static const KeySchema k{{{"", {"integrator", "dt", "output_dt", "start_x", "duration", "max_steps", "max_output_mb", "*"}}}};
   return k;
 }
 
@@ -23,6 +23,8 @@ SimulationConfig read_simulation(const Table& t) {
   o.output_dt_s = t.number_or("output_dt", o.output_dt_s);
   o.start_x_m = t.optional_number("start_x");
   o.duration_s = t.optional_number("duration");
+  o.max_steps = t.number_or("max_steps", o.max_steps);
+  o.max_output_mb = t.number_or("max_output_mb", o.max_output_mb);
   // The integrator's own table, e.g. [simulation.newmark]; absent: defaults.
   if (auto sub = t.optional_table(c.integrator)) {
     c.integrator_parameters = sub->parameters();

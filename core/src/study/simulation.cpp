@@ -20,7 +20,9 @@ const std::vector<study::detail::FieldKeys> kRunKeys = {
      {{"dt_s", "simulation.dt"},
       {"output_dt_s", "simulation.output_dt"},
       {"start_x_m", "simulation.start_x"},
-      {"duration_s", "simulation.duration"}}},
+      {"duration_s", "simulation.duration"},
+      {"max_steps", "simulation.max_steps"},
+      {"max_output_mb", "simulation.max_output_mb"}}},
     {"simulate", {{"integrator", "simulation.integrator"}}},
 };
 

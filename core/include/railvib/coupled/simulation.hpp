@@ -30,6 +30,11 @@ struct Options {
   std::optional<double> start_x_m{};
   /// Default: until the last wheelset is 10 m past the flexible track.
   std::optional<double> duration_s{};
+  /// Plausibility bounds (docs/simulation.md): a run needing more time steps,
+  /// or more memory for its stored samples, is refused before it starts
+  /// unless the caller raises the bound.
+  double max_steps = 1e8;
+  double max_output_mb = 1024;
   /// Called after each sample with (samples done, samples in all); may throw
   /// to stop the run.
   std::function<void(std::size_t done, std::size_t total)> progress{};
@@ -37,8 +42,11 @@ struct Options {
   /// Throws InputError naming the field ("Options.output_dt_s"): dt > 0,
   /// output_dt a whole multiple of dt, duration > 0, a finite start.
   void validate() const;
-  /// validate(), then the checks of these options against `problem` (a run
-  /// that has something to compute). The place for plausibility rules.
+  /// validate(), then the plausibility rules against `problem`: the wheels
+  /// move at most one rail element per step (v·dt ≤ element length), some
+  /// wheel rolls on the flexible track, the step count stays within
+  /// max_steps and the stored samples within max_output_mb. Each refusal
+  /// says the numbers (the largest dt allowed, the steps needed).
   void validate(const Problem& problem) const;
 };
 

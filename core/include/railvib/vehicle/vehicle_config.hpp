@@ -12,6 +12,11 @@
 
 namespace railvib::vehicle {
 
+/// The physical speed range a vehicle may be given, 0-600 km/h: above the
+/// rail speed record (574.8 km/h, TGV 2007) a speed is a typo or a unit
+/// slip, not a train.
+inline constexpr double kMaxSpeed_m_s = 600.0 / 3.6;
+
 enum class ModelKind {
   A,  ///< each bogie with its share of carbody mass as one bouncing mass, wheelsets bouncing
   C,  ///< carbodies and bogies bounce + pitch, wheelsets bounce (paper eqs. 19-36)
