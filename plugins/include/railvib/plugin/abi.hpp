@@ -23,8 +23,10 @@
 namespace railvib::plugin {
 
 /// Bumped whenever a plugin interface (Foundation, Integrator, the
-/// descriptor, PluginContext, …) changes. 2: create() takes a PluginContext
-/// (the soil and footprint, typed) instead of reserved dotted parameters.
+/// descriptor, PluginContext, DynamicSystem, …) changes. 2: create() takes a
+/// PluginContext (the soil and footprint, typed) instead of reserved dotted
+/// parameters, and DynamicSystem gained make_stage_solver, force_scale and
+/// dof_name (implicit stages, docs/integrators.md).
 inline constexpr int kAbiVersion = 2;
 
 enum class Kind : int { foundation = 1, integrator = 2 };
