@@ -34,5 +34,9 @@ foreach(dir IN LISTS RAILVIB_TEST_DIRS)
     RAILVIB_CXX_FLAGS="${CMAKE_CXX_FLAGS}"
     RAILVIB_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
   add_dependencies(${target} railvib railvib_builtin_plugins railvib_test_plugins)
+  if(concept STREQUAL "catalogue")
+    # The case table is TOML (tests/catalogue/cases.toml).
+    target_link_libraries(${target} PRIVATE tomlplusplus::tomlplusplus)
+  endif()
   catch_discover_tests(${target} TEST_PREFIX "${concept}: " PROPERTIES TIMEOUT 300)
 endforeach()

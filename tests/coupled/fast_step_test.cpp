@@ -84,13 +84,15 @@ TEST_CASE("Implicit runs converge on fine meshes", "[coupled][fast]") {
   // (rail rotations included) the assembled Newton stalled on round-off:
   // elements_per_bay = 8 stopped at t = 0.2 ms, 6 at 7.2 ms, on a smooth
   // rail with the train still on the rigid approach. The residual test
-  // scaled by the weight in play does not depend on the mesh.
+  // scaled by the weight in play does not depend on the mesh. The leading
+  // wheelset starts 0.4 m before the flexible rail (x = -0.6 m) and enters
+  // it: a run entirely on the rigid approach is refused as meaningless.
   for (const char* epb : {"6", "8"}) {
     for (const char* solver : {"assembled", "system"}) {
       INFO("elements_per_bay = " << epb << ", solver = " << solver);
       const auto r = run(kThalysC,
                          {std::string("track.elements_per_bay=") + epb, "irregularity.kind=none", "simulation.dt=1e-4",
-                          "simulation.duration=0.012", "simulation.output_dt=1e-3"},
+                          "simulation.start_x=-1.0", "simulation.duration=0.012", "simulation.output_dt=1e-3"},
                          solver);
       CHECK(r.steps == 120);
     }

@@ -166,7 +166,7 @@ TEST_CASE("railvib simulate writes the contract CSVs", "[coupled][cli]") {
   { std::ofstream(study) << study_text(); }
   const auto out = tmp.path / "out";
   const auto r = testing::run_cli("simulate '" + study.string() + "' -o '" + out.string() +
-                                      "' --set simulation.duration=0.1 --no-plot",
+                                      "' --set simulation.start_x=-1 --set simulation.duration=0.1 --no-plot",
                                   tmp);
   INFO(r.err);
   REQUIRE(r.exit_code == 0);

@@ -7,6 +7,8 @@
 #include <set>
 #include <sstream>
 
+#include <railvib/core/keys.hpp>
+
 namespace railvib {
 namespace fs = std::filesystem;
 
@@ -133,6 +135,13 @@ std::shared_ptr<void> PluginLoader::make(plugin::Kind kind, const std::string& n
     try {
       object = d->create(&parameters, &context);
     } catch (const InputError& e) {
+      // A key the plugin found missing may be one the user misspelt: report
+      // the misspelling (at its own line) rather than the absence.
+      if (const std::string& missing = parameters.missing_key(); !missing.empty()) {
+        std::vector<keys::Candidate> asked{{missing, false}};
+        for (const auto& k : parameters.unread_keys())
+          if (keys::nearest(k, false, asked) == missing) parameters.throw_unknown(k);
+      }
       // Rethrow a copy made by host code: the plugin's own exception object
       // must not outlive the library, which unwinding is about to unload.
       throw InputError(e.where(), e.key(), e.reason());

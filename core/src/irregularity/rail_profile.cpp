@@ -39,13 +39,25 @@ RailProfile measured_profile(const std::filesystem::path& file) {
   const auto& x = t.column("x_m");
   const auto& h = t.column("h_m");
   if (x.size() < 2) throw InputError({file.string(), 1, 1}, "", "a measured profile needs at least two rows");
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    const SourceLocation row{file.string(), static_cast<int>(i + 2), 1};
+    if (!std::isfinite(x[i])) throw InputError(row, "x_m", "not a finite number (row " + std::to_string(i + 2) + ")");
+    if (!std::isfinite(h[i])) throw InputError(row, "h_m", "not a finite number (row " + std::to_string(i + 2) + ")");
+  }
   double dx = 1e300;
   for (std::size_t i = 1; i < x.size(); ++i) {
     const double d = x[i] - x[i - 1];
     if (!(d > 0)) throw InputError({file.string(), static_cast<int>(i + 2), 1}, "x_m", "x must increase strictly");
     dx = std::min(dx, d);
   }
-  const auto n = static_cast<std::size_t>(std::floor((x.back() - x.front()) / dx + 1e-9)) + 1;
+  // Resampled on the smallest spacing: bounded so that one near-duplicate x
+  // cannot ask for an unbounded grid (1e8 samples: 800 MB).
+  const double samples = std::floor((x.back() - x.front()) / dx + 1e-9) + 1;
+  if (samples > 1e8) {
+    throw InputError({file.string(), 1, 1}, "x_m",
+                     "resampling on the smallest spacing (" + std::to_string(dx) + " m) needs more than 1e8 samples");
+  }
+  const auto n = static_cast<std::size_t>(samples);
   std::vector<double> hu(n), su(n);
   std::size_t j = 0;
   for (std::size_t i = 0; i < n; ++i) {

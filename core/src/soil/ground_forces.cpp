@@ -13,6 +13,14 @@ GroundForces read_ground_forces(const std::filesystem::path& file) {
   f.time_s = t.column("time_s");
   const SourceLocation where{file.string(), 1, 1};
   if (f.time_s.size() < 2) throw InputError(where, "time_s", "needs at least two samples");
+  // NaN passes every comparison below: refuse it first, at its row.
+  for (std::size_t c = 0; c < t.names.size(); ++c) {
+    for (std::size_t i = 0; i < t.columns[c].size(); ++i) {
+      if (!std::isfinite(t.columns[c][i])) {
+        throw InputError({file.string(), static_cast<int>(i + 2), 1}, t.names[c], "not a finite number (row " + std::to_string(i + 2) + ")");
+      }
+    }
+  }
   const double dt = f.time_s[1] - f.time_s[0];
   if (!(dt > 0)) throw InputError(where, "time_s", "must increase");
   for (std::size_t i = 1; i < f.time_s.size(); ++i) {
