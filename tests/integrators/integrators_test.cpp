@@ -243,5 +243,5 @@ TEST_CASE("Integrator parameters are checked", "[integrators]") {
   CHECK_THROWS_WITH(make("newmark", {{"tolerance", 0.5}}), Contains("simulation.newmark.tolerance"));
   CHECK_THROWS_WITH(make("newmark", {{"max_iterations", 0}}), Contains("simulation.newmark.max_iterations"));
   CHECK_THROWS_WITH(make("dopri5", {{"rel_tolerance", -1}}), Contains("must be > 0"));
-  CHECK_THROWS_WITH(make("rk4", {{"order", 4}}), Contains("simulation.rk4.order: unknown key"));
+  CHECK_THROWS_WITH(make("rk4", {{"order", 4}}), Contains("simulation.rk4.order: `order` is not a key of [simulation.rk4] (it takes no keys)"));
 }
