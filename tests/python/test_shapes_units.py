@@ -14,6 +14,10 @@ G = 9.81  # m/s², railvib's gravity (vehicle::kGravity_m_s2)
 @pytest.fixture(scope="module")
 def study():
     s = railvib.Study.load(EXAMPLES / "thalys-mevergnies" / "C.toml")
+    # 50 ms from 4.5 m before the flexible track: every wheel starts on the
+    # rigid rail, and the leading one reaches the flexible track (a run that
+    # never does is refused, docs/study-file.md).
+    s.set("simulation.start_x", -4.5)
     s.set("simulation.duration", 0.05)
     return s
 
@@ -88,4 +92,4 @@ def test_receptance_arrays():
 
 def test_reprs(study, run):
     assert "51 samples" in repr(run) and "160 sleepers" in repr(run)
-    assert "C.toml" in repr(study) and "1 override" in repr(study)
+    assert "C.toml" in repr(study) and "2 override" in repr(study)
