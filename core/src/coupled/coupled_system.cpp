@@ -19,16 +19,19 @@ struct CoupledSystem::MassSolver {
 
 CoupledSystem::CoupledSystem(std::shared_ptr<const vehicle::VehicleModel> vehicle,
                              std::shared_ptr<const track::TrackModel> track, irregularity::RailProfile profile,
-                             double hertz_n_m1_5, double speed_m_s, double x_shift_m)
+                             double hertz_n_m1_5, double speed_m_s, double x_shift_m, ContactSurface surface)
     : vehicle_(std::move(vehicle)),
       track_(std::move(track)),
       profile_(std::move(profile)),
+      surface_(std::move(surface)),
       hertz_(hertz_n_m1_5),
       speed_(speed_m_s),
       nv_(vehicle_->mb.dofs()),
       nt_(track_->dofs()),
       ws_(vehicle_->mb) {
   RAILVIB_ASSERT(!vehicle_->wheelsets.empty(), "a coupled system needs wheelsets");
+  for (const auto& f : surface_.wheel_flats)
+    RAILVIB_ASSERT(f.wheelset >= 0 && f.wheelset < static_cast<int>(vehicle_->wheelsets.size()), "a wheel flat on no wheelset");
   const double lead = vehicle_->wheelsets.front().x_m;
   for (const auto& w : vehicle_->wheelsets) {
     wheel_x0_.push_back(x_shift_m + (w.x_m - lead));
@@ -86,6 +89,16 @@ double CoupledSystem::rail_height(const track::RailPoint& p, const Eigen::Vector
   for (int i = 0; i < 4; ++i)
     if (p.dof[static_cast<std::size_t>(i)] >= 0) z += p.N[static_cast<std::size_t>(i)] * q[nv_ + p.dof[static_cast<std::size_t>(i)]];
   return z;
+}
+
+double CoupledSystem::surface_height(int w, double t) const {
+  const double x = wheel_x(w, t);
+  double h = profile_.sampled_height(x);
+  if (surface_.taper) h *= (*surface_.taper)(x);
+  h += profile_.defect_height(x);
+  for (const auto& f : surface_.wheel_flats)
+    if (f.wheelset == w) h -= f.radius_reduction(speed_ * t);
+  return h;
 }
 
 double CoupledSystem::penetration(int w, double t, const Eigen::VectorXd& q) const {

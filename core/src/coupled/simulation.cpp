@@ -27,6 +27,31 @@ void Problem::validate() const {
   if (!(hertz_constant_n_m1_5 > 0) || !std::isfinite(hertz_constant_n_m1_5)) {
     throw InputError("Problem.hertz_constant_n_m1_5", "a simulation needs a Hertz constant > 0");
   }
+  for (std::size_t i = 0; i < wheel_flats.size(); ++i) {
+    const std::string field = "Problem.wheel_flats[" + std::to_string(i) + "]";
+    wheel_flats[i].validate(field);
+    if (wheel_flats[i].wheelset >= static_cast<int>(vehicle->wheelsets.size())) {
+      throw InputError(field + ".wheelset", "no such wheelset: the vehicle has " + std::to_string(vehicle->wheelsets.size()) +
+                                                " (0 to " + std::to_string(vehicle->wheelsets.size() - 1) + ")");
+    }
+  }
+}
+
+irregularity::ProfileTaper irregularity_taper(const track::TrackModel& track) {
+  const int n = track.sleepers(), nt = std::min(track.config().transition_sleepers, (n - 1) / 2);
+  irregularity::ProfileTaper t;
+  t.rise_begin_m = track.flexible_begin_x();
+  t.rise_end_m = track.sleeper_x(nt);
+  t.fall_begin_m = track.sleeper_x(n - 1 - nt);
+  t.fall_end_m = track.flexible_end_x();
+  return t;
+}
+
+ContactSurface contact_surface(const Problem& problem) {
+  ContactSurface s;
+  if (problem.taper_irregularity) s.taper = irregularity_taper(*problem.track);
+  s.wheel_flats = problem.wheel_flats;
+  return s;
 }
 
 void Options::validate() const {
@@ -107,7 +132,7 @@ StaticStart start_at_static_equilibrium(const Problem& problem, CoupledSystem& s
   // Follow the rail profile with the wheelsets so that every wheel starts in
   // contact (the primary suspensions take up the difference).
   for (int w = 0; w < system.wheelsets(); ++w)
-    state.q[problem.vehicle->wheelsets[static_cast<std::size_t>(w)].dof] += system.profile().height(system.wheel_x(w, 0.0));
+    state.q[system.wheel_dof(w)] += system.surface_height(w, 0.0);
   start.newton_iterations = solve_static_equilibrium(system, 0.0, state.q);
   state.qd = Eigen::VectorXd::Zero(system.size());
   state.qdd = Eigen::VectorXd::Zero(system.size());
@@ -119,7 +144,7 @@ RunSummary simulate(const Problem& problem, Integrator& integrator, const Option
   options.validate(problem);
   const Passage pass = passage(problem, options);
   CoupledSystem system(problem.vehicle, problem.track, problem.profile, problem.hertz_constant_n_m1_5, problem.speed_m_s(),
-                       pass.start_x_m);
+                       pass.start_x_m, contact_surface(problem));
   if (integrator.is_explicit()) {
     Eigen::VectorXd probe = Eigen::VectorXd::Zero(system.size()), probe_qdd(system.size());
     if (!system.acceleration(0.0, probe, probe, probe_qdd)) {

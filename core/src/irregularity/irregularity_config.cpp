@@ -22,6 +22,16 @@ void IrregularityConfig::validate() const {
     checks::positive(d + "length_m", defects[i].length_m);
     checks::finite(d + "amplitude_m", defects[i].amplitude_m);
   }
+  validate_wheel_flats(wheel_flats, "IrregularityConfig.wheel_flats");
+}
+
+void validate_wheel_flats(const std::vector<WheelFlat>& flats, const std::string& field) {
+  for (std::size_t i = 0; i < flats.size(); ++i) {
+    const std::string f = field + "[" + std::to_string(i) + "].";
+    if (flats[i].wheelset < 0) throw InputError(f + "wheelset", "must be >= 0 (got " + std::to_string(flats[i].wheelset) + ")");
+    checks::positive(f + "length_m", flats[i].length_m);
+    if (flats[i].depth_m) checks::positive(f + "depth_m", *flats[i].depth_m);
+  }
 }
 
 RailProfile make_rail_profile(const IrregularityConfig& c, double x_begin_m, double x_end_m) {

@@ -16,7 +16,7 @@ RailProfile::RailProfile(double x_begin_m, double dx_m, std::vector<double> heig
   if (!std::isfinite(x0_)) throw InputError("RailProfile.x_begin_m", "must be finite");
 }
 
-double RailProfile::height(double x) const {
+double RailProfile::sampled_height(double x) const {
   double h = 0;
   if (h_.size() >= 2 && x >= x0_ && x <= x_end()) {
     const double u = (x - x0_) / dx_;
@@ -27,6 +27,11 @@ double RailProfile::height(double x) const {
     h = (2 * t3 - 3 * t2 + 1) * h_[i] + (t3 - 2 * t2 + t) * dx_ * slope_[i] + (-2 * t3 + 3 * t2) * h_[i + 1] +
         (t3 - t2) * dx_ * slope_[i + 1];
   }
+  return h;
+}
+
+double RailProfile::defect_height(double x) const {
+  double h = 0;
   for (const auto& d : defects_) {
     const double xi = (x - d.x_start_m) / d.length_m;
     if (xi > 0 && xi < 1) h += d.amplitude_m * 0.5 * (1 - std::cos(2 * std::numbers::pi * xi));

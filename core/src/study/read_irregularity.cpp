@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <filesystem>
 
+#include "read_wheel_flats.hpp"
 #include "validated.hpp"
 
 namespace railvib::study {
@@ -55,6 +56,7 @@ IrregularityConfig read_irregularity(const Table& t, const Document& doc) {
       c.defects.push_back(def);
     }
   }
+  detail::read_wheel_flats(t, c);
   t.finish();
   detail::validated(t, {kIrregularityKeys}, [&] { c.validate(); });
   return c;

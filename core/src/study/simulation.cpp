@@ -15,7 +15,11 @@ const std::vector<study::detail::FieldKeys> kRunKeys = {
     {"Problem",
      {{"track.foundation", "foundation.model"},
       {"vehicle.speed_m_s", "vehicle.speed_kmh"},
-      {"hertz_constant_n_m1_5", "vehicle.hertz_constant"}}},
+      {"hertz_constant_n_m1_5", "vehicle.hertz_constant"},
+      {"wheel_flats[].wheelset", "irregularity.wheel_flats[].wheelset"},
+      {"wheel_flats[].length_m", "irregularity.wheel_flats[].length"},
+      {"wheel_flats[].depth_m", "irregularity.wheel_flats[].depth"},
+      {"wheel_flats[].wheel_radius_m", "vehicle.wheel_radius"}}},
     {"Options",
      {{"dt_s", "simulation.dt"},
       {"output_dt_s", "simulation.output_dt"},
@@ -38,6 +42,11 @@ SimulationResult simulate(const Study& study) {
   problem.vehicle = std::make_shared<const vehicle::VehicleModel>(
       build_vehicle_model(vc.composition, vc.model, {.speed_m_s = vc.speed_m_s}));
   problem.hertz_constant_n_m1_5 = vc.hertz_constant_n_m1_5;
+  if (study.irregularity) {
+    problem.taper_irregularity = study.irregularity->taper;
+    problem.wheel_flats = study.irregularity->wheel_flats;
+    for (auto& f : problem.wheel_flats) f.wheel_radius_m = vc.wheel_radius_m;
+  }
   study::detail::validated(root, kRunKeys, [&] {
     problem.validate();
     sc.options.validate(problem);

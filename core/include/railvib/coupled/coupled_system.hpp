@@ -23,12 +23,15 @@
 // factorised once per step size, the contacts solved as a small problem on
 // the wheelsets. Residual evaluations and stages allocate nothing.
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <Eigen/SparseCore>
 
+#include <railvib/irregularity/profile_taper.hpp>
 #include <railvib/irregularity/rail_profile.hpp>
+#include <railvib/irregularity/wheel_flat.hpp>
 #include <railvib/multibody/workspace.hpp>
 #include <railvib/plugin/dynamic_system.hpp>
 #include <railvib/track/track_model.hpp>
@@ -36,12 +39,20 @@
 
 namespace railvib::coupled {
 
+/// What the wheels meet besides the rail profile's h(x): an optional taper
+/// τ(x) of its sampled part, and flats on the wheels.
+struct ContactSurface {
+  std::optional<irregularity::ProfileTaper> taper;
+  std::vector<irregularity::WheelFlat> wheel_flats;  ///< wheelset indices < the vehicle's
+};
+
 class CoupledSystem final : public DynamicSystem {
  public:
   /// `x_shift_m`: the leading wheelset is at x = x_shift_m + (its x in the
   /// composition − the leading one's) at t = 0.
   CoupledSystem(std::shared_ptr<const vehicle::VehicleModel> vehicle, std::shared_ptr<const track::TrackModel> track,
-                irregularity::RailProfile profile, double hertz_n_m1_5, double speed_m_s, double x_shift_m);
+                irregularity::RailProfile profile, double hertz_n_m1_5, double speed_m_s, double x_shift_m,
+                ContactSurface surface = {});
 
   [[nodiscard]] int size() const override { return nv_ + nt_; }
   [[nodiscard]] int vehicle_dofs() const noexcept { return nv_; }
@@ -64,11 +75,11 @@ class CoupledSystem final : public DynamicSystem {
   [[nodiscard]] double force_scale() const override { return weight_n_; }
   [[nodiscard]] std::string dof_name(int i) const override;
 
-  /// What the rail surface adds to the penetration of wheelset w at time t
-  /// [m]: the irregularity under it. (A defect of the wheel itself, following
-  /// its rotation x_w/R, would add here: every contact evaluation goes
-  /// through this.)
-  [[nodiscard]] double surface_height(int w, double t) const { return profile_.height(wheel_x(w, t)); }
+  /// What the surfaces add to the penetration of wheelset w at time t [m]:
+  /// the irregularity under it, τ(x_w)·h_sampled(x_w) + h_defects(x_w),
+  /// minus its wheel flats' Δ(v t) (WheelFlat). Every contact evaluation
+  /// goes through this.
+  [[nodiscard]] double surface_height(int w, double t) const;
   /// Coordinate of wheelset w's bounce in q.
   [[nodiscard]] int wheel_dof(int w) const { return wheel_dof_[static_cast<std::size_t>(w)]; }
   /// Single-wheel Hertz constant K_Hz [N/m^1.5].
@@ -96,6 +107,7 @@ class CoupledSystem final : public DynamicSystem {
   std::shared_ptr<const vehicle::VehicleModel> vehicle_;
   std::shared_ptr<const track::TrackModel> track_;
   irregularity::RailProfile profile_;
+  ContactSurface surface_;
   double hertz_ = 0, speed_ = 0;
   int nv_ = 0, nt_ = 0;
   std::vector<double> wheel_x0_;

@@ -68,9 +68,13 @@ RunSummary simulate(const Problem& problem, Integrator& integrator, const Option
 /// The same, keeping every sample.
 [[nodiscard]] SimulationResult simulate(const Problem& problem, Integrator& integrator, const Options& options);
 
+/// What `problem` puts on the contact surface besides its rail profile: the
+/// taper of the roughness (Problem::taper_irregularity) and the wheel flats.
+[[nodiscard]] ContactSurface contact_surface(const Problem& problem);
+
 /// The state at t = 0 of `system` (made from `problem`) in static
 /// equilibrium: the vehicle at rest on a rigid rail, its wheelsets raised by
-/// the rail profile, then vehicle and track solved together under gravity.
+/// the contact surface (CoupledSystem::surface_height), then vehicle and track solved together under gravity.
 struct StaticStart {
   IntegratorState state;
   int newton_iterations = 0;

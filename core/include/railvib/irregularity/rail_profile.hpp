@@ -28,8 +28,12 @@ class RailProfile {
 
   void add_defect(const LocalDefect& d) { defects_.push_back(d); }
 
-  /// h(x) [m].
-  [[nodiscard]] double height(double x_m) const;
+  /// h(x) [m]: sampled_height + defect_height.
+  [[nodiscard]] double height(double x_m) const { return sampled_height(x_m) + defect_height(x_m); }
+  /// The sampled part (random or measured) at x [m]; 0 outside its range.
+  [[nodiscard]] double sampled_height(double x_m) const;
+  /// The local defects at x [m].
+  [[nodiscard]] double defect_height(double x_m) const;
   [[nodiscard]] const std::vector<LocalDefect>& defects() const noexcept { return defects_; }
   [[nodiscard]] double x_begin() const noexcept { return x0_; }
   [[nodiscard]] double x_end() const noexcept { return h_.empty() ? x0_ : x0_ + dx_ * static_cast<double>(h_.size() - 1); }
