@@ -152,3 +152,33 @@ TEST_CASE("An irregularity described in code names its bad field", "[irregularit
   CHECK_THROWS_AS(RailProfile(0.0, 0.1, {0, 0}, {0}), InputError);
   CHECK_THROWS_AS(fra_psd(7, 1.0), InputError);
 }
+
+TEST_CASE("The random profile's samples are the spectral sum term by term", "[irregularity]") {
+  // Second method: the Shinozuka sum evaluated directly (a cos per harmonic
+  // and sample) with the same phases, against the synthesis by rotation.
+  // 1e-12 of the profile's largest value: the rotation adds ~32 ulp per
+  // harmonic between restarts, 1024 harmonics add as a random walk.
+  const int components = 1024;
+  const double lmin = 1, lmax = 100, x0 = -420.3, x1 = 150.0;
+  auto psd = [](double w) { return fra_psd(6, w); };
+  const auto p = random_profile(psd, lmin, lmax, 7, x0, x1, components);
+  const double w_lo = 2 * pi / lmax, dw = (2 * pi / lmin - w_lo) / components;
+  std::mt19937_64 rng(7);
+  std::vector<double> phase(components);
+  for (auto& f : phase) f = 2 * pi * railvib::irregularity::detail::unit_uniform(rng);
+  double worst = 0, peak = 0;
+  const double dx = lmin / 8;
+  for (int i = 0; i < 4500; i += 37) {
+    const double x = x0 + i * dx;
+    double h = 0;
+    for (int k = 0; k < components; ++k) {
+      const double w = w_lo + (k + 0.5) * dw;
+      h += std::sqrt(2 * psd(w) * dw) * std::cos(w * x + phase[static_cast<std::size_t>(k)]);
+    }
+    worst = std::max(worst, std::abs(p.height(x) - h));
+    peak = std::max(peak, std::abs(h));
+  }
+  INFO("worst " << worst << " peak " << peak);
+  CHECK(peak > 1e-3);
+  CHECK(worst < 1e-12 * peak);
+}

@@ -1,4 +1,5 @@
 // Implementation of random_profile (template on the spectrum).
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -27,16 +28,25 @@ RailProfile random_profile(const Psd& psd, double lambda_min_m, double lambda_ma
   const double dx = lambda_min_m / 8;
   const auto n = static_cast<std::size_t>(std::ceil((x_end_m - x_begin_m) / dx)) + 1;
   std::vector<double> h(n, 0.0), s(n, 0.0);
-  for (std::size_t i = 0; i < n; ++i) {
-    const double x = x_begin_m + static_cast<double>(i) * dx;
-    double hv = 0, sv = 0;
-    for (std::size_t k = 0; k < omega.size(); ++k) {
-      const double arg = omega[k] * x + phase[k];
-      hv += amp[k] * std::cos(arg);
-      sv -= amp[k] * omega[k] * std::sin(arg);
+  // cos and sin of Ω_k x_i + φ_k by rotation from sample to sample (angle
+  // Ω_k dx), restarted from the library's cos and sin every kBlock samples:
+  // 32 rotations add ~32 ulp at most, 1e-14 of a harmonic, and cost a
+  // thirtieth of the trigonometric calls.
+  constexpr std::size_t kBlock = 32;
+  for (std::size_t k = 0; k < omega.size(); ++k) {
+    const double cd = std::cos(omega[k] * dx), sd = std::sin(omega[k] * dx), a = amp[k], aw = amp[k] * omega[k];
+    for (std::size_t i0 = 0; i0 < n; i0 += kBlock) {
+      const double arg = omega[k] * (x_begin_m + static_cast<double>(i0) * dx) + phase[k];
+      double c = std::cos(arg), sn = std::sin(arg);
+      const std::size_t i1 = std::min(n, i0 + kBlock);
+      for (std::size_t i = i0; i < i1; ++i) {
+        h[i] += a * c;
+        s[i] -= aw * sn;
+        const double c_next = c * cd - sn * sd;
+        sn = sn * cd + c * sd;
+        c = c_next;
+      }
     }
-    h[i] = hv;
-    s[i] = sv;
   }
   return RailProfile(x_begin_m, dx, std::move(h), std::move(s));
 }
