@@ -10,8 +10,7 @@
 #include <railvib/host/plugin_loader.hpp>
 #include <railvib/irregularity/irregularity_config.hpp>
 
-#include "support/coupled_fixtures.hpp"
-#include "support/track_fixtures.hpp"
+#include "support/power_car_problem.hpp"
 
 using namespace railvib;
 
@@ -23,14 +22,7 @@ constexpr double kSpeed = 300 / 3.6;
 // them in each transition zone, dt = 0.2 ms (coarse, to keep a 400 m
 // approach fast; the taper's effect does not depend on the step).
 coupled::Problem rough_problem(double x_begin_m, double x_end_m, bool taper) {
-  auto t = testing::mevergnies_track();
-  t.sleepers = 40;
-  t.transition_sleepers = 8;
-  coupled::Problem p;
-  p.track = std::make_shared<const track::TrackModel>(t, testing::make_foundation("clm", testing::mevergnies_clm()));
-  p.vehicle = std::make_shared<const vehicle::VehicleModel>(
-      vehicle::build_vehicle_model(testing::power_car(), vehicle::ModelKind::C, {.speed_m_s = kSpeed}));
-  p.hertz_constant_n_m1_5 = 1e11;
+  coupled::Problem p = testing::power_car_problem(40, 8, kSpeed);
   p.taper_irregularity = taper;
   irregularity::IrregularityConfig fra{.kind = irregularity::IrregularityConfig::Kind::fra, .fra_class = 6, .seed = 3};
   p.profile = irregularity::make_rail_profile(fra, x_begin_m, x_end_m);

@@ -13,7 +13,7 @@
 #include <railvib/host/plugin_loader.hpp>
 #include <railvib/study/study.hpp>
 
-#include "support/coupled_fixtures.hpp"
+#include "support/power_car_problem.hpp"
 #include "support/track_fixtures.hpp"
 
 using namespace railvib;
@@ -21,6 +21,8 @@ using Catch::Matchers::Contains;
 
 namespace {
 
+// The wheel radius and the Hertz constant of power_car_problem(), the
+// Y230A wheelset mass.
 constexpr double kRadius = 0.46, kHertz = 1e11, kWheelsetMass = 2009;
 // The power car's static wheel load, by symmetry a quarter of its weight.
 const double kLoad = vehicle::kGravity_m_s2 * (26721 + 2 * 3261 + 4 * 2009) / 4;
@@ -29,14 +31,7 @@ const double kLoad = vehicle::kGravity_m_s2 * (26721 + 2 * 3261 + 4 * 2009) / 4;
 // a rigid rail: the wheelset meets only its Hertz spring and its primary
 // suspension), a flat on the leading wheelset.
 coupled::SimulationResult run_flat(double speed_m_s, irregularity::WheelFlat flat, double dt_s, double duration_s) {
-  auto t = testing::mevergnies_track();
-  t.sleepers = 20;
-  t.transition_sleepers = 4;
-  coupled::Problem p;
-  p.track = std::make_shared<const track::TrackModel>(t, testing::make_foundation("clm", testing::mevergnies_clm()));
-  p.vehicle = std::make_shared<const vehicle::VehicleModel>(
-      vehicle::build_vehicle_model(testing::power_car(), vehicle::ModelKind::C, {.speed_m_s = speed_m_s}));
-  p.hertz_constant_n_m1_5 = kHertz;
+  coupled::Problem p = testing::power_car_problem(20, 4, speed_m_s);
   flat.wheel_radius_m = kRadius;
   p.wheel_flats = {flat};
   auto integrator = PluginLoader().make_integrator("newmark", Parameters("simulation.newmark", {}));
