@@ -36,7 +36,8 @@ coupled::SimulationResult run_flat(double speed_m_s, irregularity::WheelFlat fla
   p.wheel_flats = {flat};
   auto integrator = PluginLoader().make_integrator("newmark", Parameters("simulation.newmark", {}));
   // Leading wheelset 60 m before the track: the run stays on the rigid rail.
-  return coupled::simulate(p, *integrator, {.dt_s = dt_s, .output_dt_s = dt_s, .start_x_m = -60.0, .duration_s = duration_s});
+  return coupled::simulate(p, *integrator, {.dt_s = dt_s, .output_dt_s = dt_s, .start_x_m = -60.0, .duration_s = duration_s,
+                                                    .allow_rigid_rail_only = true});
 }
 
 }  // namespace
@@ -151,7 +152,7 @@ TEST_CASE("A shallow flat loads the wheel as a damped mass on a Hertz spring und
 
 TEST_CASE("Bad wheel flats are refused at their key", "[coupled]") {
   const std::string text = "format = 1\n" + testing::mevergnies_track_toml(20, 4, false) + testing::mevergnies_clm_toml() +
-                           testing::power_car_toml("300") + "[simulation]\ndt = 2e-4\nduration = 0.01\n";
+                           testing::power_car_toml("300") + "[simulation]\ndt = 2e-4\nstart_x = -1.0\nduration = 0.01\n";
   auto err = [&](const std::string& flats) {
     try {
       (void)coupled::simulate(parse_study(text + "[irregularity]\nwheel_flats = [" + flats + "]\n", "s.toml"));

@@ -96,7 +96,7 @@ void Options::validate(const Problem& problem) const {
     const double a = p.start_x_m + (w.x_m - ws.front().x_m);
     on_track = on_track || (a + v * p.duration_s >= lo && a <= hi);
   }
-  if (!on_track) {
+  if (!on_track && !allow_rigid_rail_only) {
     std::ostringstream m;
     m << "no wheel reaches the flexible track [" << lo << ", " << hi << "] m: the wheels roll over [" << p.x_begin_m << ", "
       << p.x_end_m << "] m only, on the rigid rail (leave start_x and duration unset for a whole passage)";

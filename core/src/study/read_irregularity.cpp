@@ -25,8 +25,10 @@ const detail::FieldKeys kIrregularityKeys{"IrregularityConfig",
 }  // namespace
 
 const KeySchema& irregularity_keys() {
-  static const KeySchema k{{{"", {"kind", "fra_class", "wavelength_min", "wavelength_max", "components", "seed", "file", "defects"}},
-                            {"defects[]", {"x", "length", "amplitude"}}}};
+  static const KeySchema k{{{"", {"kind", "fra_class", "wavelength_min", "wavelength_max", "components", "seed", "file", "defects",
+                                  "taper", "wheel_flats"}},
+                            {"defects[]", {"x", "length", "amplitude"}},
+                            {"wheel_flats[]", {"wheelset", "length", "depth"}}}};
   return k;
 }
 

@@ -35,6 +35,10 @@ struct Options {
   /// unless the caller raises the bound.
   double max_steps = 1e8;
   double max_output_mb = 1024;
+  /// A run that never puts a wheel on the flexible track is refused as a
+  /// likely mistake (a start or duration typo) unless asked for: the vehicle
+  /// alone on the rigid approach, e.g. a wheel flat striking a rigid rail.
+  bool allow_rigid_rail_only = false;
   /// Called after each sample with (samples done, samples in all); may throw
   /// to stop the run.
   std::function<void(std::size_t done, std::size_t total)> progress{};
@@ -44,7 +48,7 @@ struct Options {
   void validate() const;
   /// validate(), then the plausibility rules against `problem`: the wheels
   /// move at most one rail element per step (v·dt ≤ element length), some
-  /// wheel rolls on the flexible track, the step count stays within
+  /// wheel rolls on the flexible track (unless allow_rigid_rail_only), the step count stays within
   /// max_steps and the stored samples within max_output_mb. Each refusal
   /// says the numbers (the largest dt allowed, the steps needed).
   void validate(const Problem& problem) const;
