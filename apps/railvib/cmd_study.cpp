@@ -11,11 +11,7 @@
 #include <iostream>
 #include <mutex>
 
-#include <railvib/campaign/output_tree.hpp>
-#include <railvib/campaign/plan.hpp>
-#include <railvib/campaign/report.hpp>
-#include <railvib/campaign/run.hpp>
-#include <railvib/io/gnuplot.hpp>
+#include <railvib/campaign/study_run.hpp>
 
 #include "cli.hpp"
 
@@ -58,13 +54,6 @@ class ProgressBar {
 };
 
 // RAILVIB_CACHE_DIR, else $XDG_CACHE_HOME/railvib, else ~/.cache/railvib (none without a home).
-std::filesystem::path default_cache_dir() {
-  if (const char* d = std::getenv("RAILVIB_CACHE_DIR"); d && *d) return d;
-  if (const char* x = std::getenv("XDG_CACHE_HOME"); x && *x) return std::filesystem::path(x) / "railvib";
-  if (const char* h = std::getenv("HOME"); h && *h) return std::filesystem::path(h) / ".cache" / "railvib";
-  return {};
-}
-
 }  // namespace
 
 int run_study(int argc, char** argv) {
@@ -97,31 +86,20 @@ int run_study(int argc, char** argv) {
   if (run.threads == 0) {
     if (const char* t = std::getenv("RAILVIB_THREADS")) run.threads = std::atoi(t);
   }
-  if (!no_cache) run.cache_dir = default_cache_dir();
-  const auto t0 = Clock::now();
-  const campaign::Plan plan = campaign::read_plan(args.study, args.overrides, seeds);
-  const double plan_s = std::chrono::duration<double>(Clock::now() - t0).count();
-
+  campaign::StudyRunOptions o;
+  o.overrides = args.overrides;
+  o.seeds = seeds;
+  o.run = run;
+  if (!no_cache) o.run.cache_dir = campaign::default_cache_dir();
   ProgressBar bar;
-  if (!quiet && ::isatty(STDERR_FILENO)) run.progress = [&bar](const std::string& s, double f) { bar(s, f); };
-  campaign::OutputTree out(args.output);
-  const auto result = campaign::run_plan(plan, out.staging(), run);
-  const auto t1 = Clock::now();
-  campaign::ReportOptions ro;
-  ro.plots = !no_plot && io::gnuplot_available();
-  ro.threads = run.threads;
-  ro.free_field = run.free_field;
-  ro.warn = [](const std::string& w) { std::cerr << "railvib study: warning: " << w << "\n"; };
-  if (!no_plot && !ro.plots) std::cerr << "railvib study: warning: gnuplot not found: figures written as CSV and scripts only\n";
-  auto timings = std::vector<campaign::CampaignResult::Stage>{{"read and check the plan", plan_s}};
-  campaign::write_report(plan, result, out.staging(), ro, timings);
-  out.commit();
-  const double total = std::chrono::duration<double>(Clock::now() - t0).count();
+  if (!quiet && ::isatty(STDERR_FILENO)) o.run.progress = [&bar](const std::string& s, double f) { bar(s, f); };
+  o.plots = !no_plot;
+  o.warn = [](const std::string& w) { std::cerr << "railvib study: warning: " << w << "\n"; };
+  const campaign::StudyRunSummary summary = campaign::run_study(args.study, args.output, o);
   if (!quiet) {
-    std::cout << "study: " << plan.configurations.size() << " configuration(s), " << plan.cases.size() << " runs";
-    for (const auto& s : result.stages) std::cout << ", " << s.name << " " << std::round(s.seconds * 100) / 100 << " s";
-    std::cout << ", report " << std::round(std::chrono::duration<double>(Clock::now() - t1).count() * 100) / 100 << " s; "
-              << std::round(total * 100) / 100 << " s in all -> " << out.target().string() << "/report.md\n";
+    std::cout << "study: " << summary.configurations << " configuration(s), " << summary.runs << " runs";
+    for (const auto& st : summary.stages) std::cout << ", " << st.name << " " << std::round(st.seconds * 100) / 100 << " s";
+    std::cout << "; " << std::round(summary.total_s * 100) / 100 << " s in all -> " << summary.report.string() << "\n";
   }
   return 0;
 }

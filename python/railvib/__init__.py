@@ -26,6 +26,7 @@ from ._railvib import (  # noqa: F401
     free_field,
     plugins,
     receptance,
+    run_study,
     simulate,
     vehicle,
 )
@@ -34,5 +35,5 @@ from . import analysis  # noqa: F401
 __all__ = [
     "Error", "InputError", "NumericalError", "PluginError",
     "Study", "Plugin", "Receptance", "Vehicle", "SimulationResult", "FreeFieldResult",
-    "plugins", "receptance", "vehicle", "simulate", "free_field", "analysis",
+    "plugins", "receptance", "vehicle", "simulate", "free_field", "run_study", "analysis",
 ]

@@ -13,6 +13,7 @@ from ._railvib import (
     free_field as free_field,
     plugins as plugins,
     receptance as receptance,
+    run_study as run_study,
     simulate as simulate,
     vehicle as vehicle,
 )

@@ -14,6 +14,8 @@ void bind_errors(py::module_& m);
 void bind_study(py::module_& m);
 /// simulate(), SimulationResult, free_field(), FreeFieldResult.
 void bind_simulation(py::module_& m);
+/// run_study(): the `railvib study` command.
+void bind_campaign(py::module_& m);
 /// The railvib._railvib.analysis submodule.
 void bind_analysis(py::module_& m);
 

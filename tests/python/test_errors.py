@@ -61,3 +61,16 @@ def test_bad_array_argument_is_an_input_error():
     with pytest.raises(railvib.InputError) as info:
         railvib.analysis.ppv([[1.0, 2.0]])
     assert info.value.key == "v"
+
+
+def test_run_study_refuses_a_bad_campaign_at_its_key_and_writes_nothing(tmp_path):
+    # The same rule as `railvib study` (docs/study.md): a campaign of no
+    # configuration is refused at its key before anything runs or is written.
+    path = tmp_path / "campaign.toml"
+    path.write_text("format = 1\nconfiguration = []\n")
+    out = tmp_path / "out"
+    with pytest.raises(railvib.InputError) as info:
+        railvib.run_study(path, out)
+    assert info.value.file == str(path) and info.value.key == "configuration"
+    assert "empty" in info.value.reason
+    assert not out.exists() and [p.name for p in tmp_path.iterdir()] == ["campaign.toml"]

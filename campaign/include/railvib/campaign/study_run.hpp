@@ -1,0 +1,42 @@
+#pragma once
+// A whole `railvib study` as one library call (the CLI and the Python
+// module's run_study() share it): read and check the campaign (or single
+// study) file, run every case into a staging folder, write statistics,
+// figures and report.md there, and only then move the folder into place, so
+// that a failure at any stage leaves no output (docs/study.md).
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <railvib/campaign/run.hpp>
+
+namespace railvib::campaign {
+
+struct StudyRunOptions {
+  std::vector<std::string> overrides{};  ///< "dotted.key=value", applied to every configuration's study
+  int seeds = 0;                         ///< irregularity samples per configuration (0: the file's `seeds`)
+  RunOptions run{};                      ///< threads, free-field options, cache folder, progress
+  bool plots = true;                     ///< run gnuplot for the figures (when it is installed)
+  std::function<void(const std::string&)> warn{};  ///< non-fatal notes (gnuplot missing, a figure failed)
+};
+
+struct StudyRunSummary {
+  std::size_t configurations = 0;
+  std::size_t runs = 0;
+  std::vector<CampaignResult::Stage> stages;  ///< wall time of each stage, the report's included
+  double total_s = 0;
+  std::filesystem::path report;  ///< out_dir/report.md
+};
+
+/// Runs the study `file` into `out_dir` (replaced only on success). Throws
+/// InputError at the campaign file's key for a bad file, NumericalError or
+/// PluginError from a run; nothing is written then.
+StudyRunSummary run_study(const std::filesystem::path& file, const std::filesystem::path& out_dir,
+                          const StudyRunOptions& options = {});
+
+/// Where soil transfer functions are kept between runs: RAILVIB_CACHE_DIR,
+/// else $XDG_CACHE_HOME/railvib, else ~/.cache/railvib (empty: none).
+[[nodiscard]] std::filesystem::path default_cache_dir();
+
+}  // namespace railvib::campaign

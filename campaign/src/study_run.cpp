@@ -1,0 +1,52 @@
+#include <railvib/campaign/study_run.hpp>
+
+#include <chrono>
+#include <cstdlib>
+
+#include <railvib/campaign/output_tree.hpp>
+#include <railvib/campaign/plan.hpp>
+#include <railvib/campaign/report.hpp>
+#include <railvib/io/gnuplot.hpp>
+
+namespace railvib::campaign {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+}  // namespace
+
+StudyRunSummary run_study(const std::filesystem::path& file, const std::filesystem::path& out_dir,
+                          const StudyRunOptions& options) {
+  const auto t0 = Clock::now();
+  const Plan plan = read_plan(file, options.overrides, options.seeds);
+  const double plan_s = seconds_since(t0);
+  OutputTree out(out_dir);
+  const CampaignResult result = run_plan(plan, out.staging(), options.run);
+  const auto t1 = Clock::now();
+  ReportOptions ro;
+  ro.plots = options.plots && io::gnuplot_available();
+  ro.threads = options.run.threads;
+  ro.free_field = options.run.free_field;
+  ro.warn = options.warn;
+  if (options.plots && !ro.plots && options.warn) options.warn("gnuplot not found: figures written as CSV and scripts only");
+  std::vector<CampaignResult::Stage> timings{{"read and check the plan", plan_s}};
+  write_report(plan, result, out.staging(), ro, timings);
+  out.commit();
+  StudyRunSummary s;
+  s.configurations = plan.configurations.size();
+  s.runs = plan.cases.size();
+  s.stages = result.stages;
+  s.stages.push_back({"report", seconds_since(t1)});
+  s.total_s = seconds_since(t0);
+  s.report = out.target() / "report.md";
+  return s;
+}
+
+std::filesystem::path default_cache_dir() {
+  if (const char* d = std::getenv("RAILVIB_CACHE_DIR"); d && *d) return d;
+  if (const char* x = std::getenv("XDG_CACHE_HOME"); x && *x) return std::filesystem::path(x) / "railvib";
+  if (const char* h = std::getenv("HOME"); h && *h) return std::filesystem::path(h) / ".cache" / "railvib";
+  return {};
+}
+
+}  // namespace railvib::campaign

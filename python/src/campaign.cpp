@@ -1,0 +1,50 @@
+// railvib.run_study(): the `railvib study` command as a library call
+// (campaign/study_run.hpp), with the GIL released while it runs.
+#include <pybind11/stl.h>
+#include <pybind11/stl/filesystem.h>
+
+#include <railvib/campaign/study_run.hpp>
+
+#include "bindings.hpp"
+
+namespace railvib::python {
+
+namespace {
+
+py::dict run_study(const std::filesystem::path& path, const std::filesystem::path& out_dir, int seeds,
+                   const std::vector<std::string>& overrides, int threads, bool plots, bool cache) {
+  campaign::StudyRunOptions o;
+  o.overrides = overrides;
+  o.seeds = seeds;
+  o.run.threads = threads;
+  o.plots = plots;
+  if (cache) o.run.cache_dir = campaign::default_cache_dir();
+  const campaign::StudyRunSummary s = without_gil([&] { return campaign::run_study(path, out_dir, o); });
+  py::list stages;
+  for (const auto& st : s.stages) stages.append(py::make_tuple(st.name, st.seconds));
+  py::dict d;
+  d["configurations"] = s.configurations;
+  d["runs"] = s.runs;
+  d["stages"] = stages;
+  d["total_s"] = s.total_s;
+  d["report"] = s.report;
+  return d;
+}
+
+}  // namespace
+
+void bind_campaign(py::module_& m) {
+  m.def("run_study", &run_study, py::arg("path"), py::arg("out_dir"), py::arg("seeds") = 0,
+        py::arg("overrides") = std::vector<std::string>{}, py::arg("threads") = 0, py::arg("plots") = true,
+        py::arg("cache") = true,
+        "The `railvib study` command (docs/study.md): every configuration of a campaign file (or one study) "
+        "through receptance, simulation, free field and analysis, on `seeds` irregularity samples (0: the "
+        "file's) plus a smooth rail, over any [sweep]; writes out_dir/<configuration>/, statistics.csv, "
+        "summary.csv, figures/ and report.md, and replaces out_dir only when everything succeeded. "
+        "`overrides`: 'dotted.key=value' for every configuration's study; `threads` <= 0: all cores (the "
+        "results do not depend on it); `plots`: run gnuplot; `cache`: keep the soil transfer functions "
+        "between runs (RAILVIB_CACHE_DIR, else ~/.cache/railvib). Returns {configurations, runs, stages "
+        "[(name, s)], total_s, report}. GIL released.");
+}
+
+}  // namespace railvib::python
