@@ -75,7 +75,7 @@ TEST_CASE("A flat of the default depth lifts the wheel off the rail and it lands
   // the deflection, and the wheel comes back onto the rail above its
   // static load.
   const double v = 300 / 3.6, dt = 2e-5, L = 0.05;
-  const auto r = run_flat(v, {.wheelset = 0, .length_m = L}, dt, 0.03);
+  const auto r = run_flat(v, {.wheelset = 0, .length_m = L, .depth_m = std::nullopt}, dt, 0.03);
   const double delta0 = std::pow(kLoad / (2 * kHertz), 2.0 / 3.0), d = L * L / (16 * kRadius);
   // When Δ(s) = δ₀ along the flat starting at πR − L/2 (the wheel still
   // static: the pulse has just begun).

@@ -18,8 +18,9 @@ inline vehicle::Composition power_car() {
   return c;
 }
 
-/// [vehicle] with power_car() inline, model C, K_Hz = 1e11 N/m^1.5.
-inline std::string power_car_toml(const std::string& speed_kmh) {
+/// [vehicle] with power_car() inline, model C, K_Hz = 1e11 N/m^1.5; the
+/// bogie centres at ±bogie_x_m (the paper: 7 m).
+inline std::string power_car_toml(const std::string& speed_kmh, double bogie_x_m = 7.0) {
   return "[vehicle]\nmodel = \"C\"\nspeed_kmh = " + speed_kmh + "\nhertz_constant = 1.0e11\n" + R"([vehicle.composition]
 [[vehicle.composition.bogie_types]]
 name = "Y230A"
@@ -37,12 +38,12 @@ x = 0.0
 [[vehicle.composition.bogies]]
 name = "front"
 type = "Y230A"
-x = 7.0
+x = )" + std::to_string(bogie_x_m) + R"(
 carbodies = ["car"]
 [[vehicle.composition.bogies]]
 name = "rear"
 type = "Y230A"
-x = -7.0
+x = -)" + std::to_string(bogie_x_m) + R"(
 carbodies = ["car"]
 )";
 }

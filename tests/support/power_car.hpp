@@ -9,6 +9,8 @@
 #include <railvib/study/study.hpp>
 #include <railvib/vehicle/rigid_track.hpp>
 
+#include "support/coupled_fixtures.hpp"
+#include "support/track_fixtures.hpp"
 #include "support/track_toml.hpp"
 
 namespace railvib::testing {
@@ -17,42 +19,8 @@ namespace railvib::testing {
 /// is appended (e.g. an [irregularity] section).
 inline std::string power_car_study(double bogie_x_m = 7.0, const std::string& extra = "") {
   return "format = 1\ntitle = \"one power car\"\n" +
-         table3_track_toml(40, "elements_per_bay = 2\ntransition_sleepers = 8\n") + R"([foundation]
-model = "clm"
-mass = 460
-k = 40e6
-c = 426e3
-k_coupling = 63e6
-c_coupling = -73e3
-[vehicle]
-model = "C"
-speed_kmh = 300
-hertz_constant = 1.0e11
-[vehicle.composition]
-[[vehicle.composition.bogie_types]]
-name = "Y230A"
-mass = 3261
-pitch_inertia = 2870
-wheelset_mass = 2009
-wheelsets = [1.5, -1.5]
-primary = { k = 2.09e6, c = 40e3 }
-secondary = { k = 2.45e6, c = 40e3 }
-[[vehicle.composition.carbodies]]
-name = "car"
-mass = 26721
-pitch_inertia = 1.15e6
-x = 0.0
-[[vehicle.composition.bogies]]
-name = "front"
-type = "Y230A"
-x = )" + std::to_string(bogie_x_m) + R"(
-carbodies = ["car"]
-[[vehicle.composition.bogies]]
-name = "rear"
-type = "Y230A"
-x = -)" + std::to_string(bogie_x_m) + R"(
-carbodies = ["car"]
-[simulation]
+         table3_track_toml(40, "elements_per_bay = 2\ntransition_sleepers = 8\n") + mevergnies_clm_toml() +
+         power_car_toml("300", bogie_x_m) + R"([simulation]
 integrator = "newmark"
 dt = 1e-4
 output_dt = 1e-3
