@@ -42,9 +42,11 @@ namespace {
 constexpr double kInverseCutoff = 0x1p-56;
 
 // y = f − (M a + C v + K q) for constant sparse M, C, K: the diagonals at
-// least half full stored densely (streaming loops across the rows, which
-// the compiler vectorises), the entries of the sparser ones by rows (CSR,
-// one index list for the three matrices). For the track: the rail, pad and
+// least an eighth full stored densely (streaming loops across the rows,
+// which the compiler vectorises: a dense entry costs a quarter of a vector
+// multiply-add, a sparse one an index load and scalar arithmetic, about
+// eight times more), the entries of the sparser ones by rows (CSR, one
+// index list for the three matrices, only the rows that have any). For the track: the rail, pad and
 // ballast terms near the diagonal, and the far, nearly empty diagonals of
 // the element ends and of the CLM's foundation coupling.
 class ConstantOperator {
@@ -61,7 +63,7 @@ class ConstantOperator {
     offset_.clear();
     std::vector<int> slot(static_cast<std::size_t>(2 * n_ + 1), -1);
     for (int o = -n_; o <= n_; ++o)
-      if (2 * count[static_cast<std::size_t>(o + n_)] >= n_ - std::abs(o) && count[static_cast<std::size_t>(o + n_)] > 0) {
+      if (8 * count[static_cast<std::size_t>(o + n_)] >= n_ - std::abs(o) && count[static_cast<std::size_t>(o + n_)] > 0) {
         slot[static_cast<std::size_t>(o + n_)] = static_cast<int>(offset_.size());
         offset_.push_back(o);
       }
@@ -74,6 +76,9 @@ class ConstantOperator {
       }
       start_[static_cast<std::size_t>(i) + 1] = static_cast<int>(col_.size());
     }
+    sparse_rows_.clear();
+    for (int i = 0; i < n_; ++i)
+      if (start_[static_cast<std::size_t>(i) + 1] > start_[static_cast<std::size_t>(i)]) sparse_rows_.push_back(i);
     const std::size_t dense = offset_.size() * static_cast<std::size_t>(n_);
     for (auto* v : {&m_, &c_, &k_}) v->assign(dense, 0.0);
     for (auto* v : {&ms_, &cs_, &ks_}) v->assign(col_.size(), 0.0);
@@ -103,8 +108,7 @@ class ConstantOperator {
                 const double* __restrict a, double* __restrict y) const {
     if (avx2_) diagonals_avx2(f, q, v, a, y);
     else diagonals(f, q, v, a, y);
-    if (col_.empty()) return;
-    for (int i = 0; i < n_; ++i) {
+    for (const int i : sparse_rows_) {
       const int b = start_[static_cast<std::size_t>(i)], e = start_[static_cast<std::size_t>(i) + 1];
       double s = 0;
       for (int x = b; x < e; ++x) {
@@ -154,8 +158,40 @@ class ConstantOperator {
   std::vector<int> offset_;       ///< j − i of each dense diagonal (entry (i, i + o) at [d n + i] of m_, c_, k_)
   std::vector<double> m_, c_, k_;
   std::vector<int> start_, col_;  ///< the other entries, by rows
+  std::vector<int> sparse_rows_;  ///< the rows that have any of them
   std::vector<double> ms_, cs_, ks_;
 };
+
+// y_j −= Σ_m f_m z_m[j] for j in [lo, hi]: the track's response to one
+// wheel's contact force, from the four rows of Z_t of its element. Four wide
+// where the processor has AVX2 (chosen at run time; the same arithmetic in
+// the same order, so the same results).
+[[gnu::always_inline]] inline void rows4_loop(double* __restrict y, const double* __restrict z0,
+                                              const double* __restrict z1, const double* __restrict z2,
+                                              const double* __restrict z3, const std::array<double, 4>& f, int lo,
+                                              int hi) {
+  const double f0 = f[0], f1 = f[1], f2 = f[2], f3 = f[3];
+  for (int j = lo; j <= hi; ++j) y[j] -= f0 * z0[j] + f1 * z1[j] + f2 * z2[j] + f3 * z3[j];
+}
+void rows4_default(double* y, const std::array<const double*, 4>& z, const std::array<double, 4>& f, int lo, int hi) {
+  rows4_loop(y, z[0], z[1], z[2], z[3], f, lo, hi);
+}
+#if defined(__x86_64__) && defined(__GNUC__)
+__attribute__((target("avx2"))) void rows4_avx2(double* y, const std::array<const double*, 4>& z,
+                                                const std::array<double, 4>& f, int lo, int hi) {
+  rows4_loop(y, z[0], z[1], z[2], z[3], f, lo, hi);
+}
+const bool kHaveAvx2 = __builtin_cpu_supports("avx2");
+#else
+void rows4_avx2(double* y, const std::array<const double*, 4>& z, const std::array<double, 4>& f, int lo, int hi) {
+  rows4_loop(y, z[0], z[1], z[2], z[3], f, lo, hi);
+}
+const bool kHaveAvx2 = false;
+#endif
+void subtract_rows4(double* y, const std::array<const double*, 4>& z, const std::array<double, 4>& f, int lo, int hi) {
+  if (kHaveAvx2) rows4_avx2(y, z, f, lo, hi);
+  else rows4_default(y, z, f, lo, hi);
+}
 
 class ContactStageSolverImpl final : public StageSolver {
  public:
@@ -336,6 +372,17 @@ class ContactStageSolverImpl final : public StageSolver {
     double surface = 0;         ///< irregularity (and defects) under the wheel [m]
     int dof_min = 0, dof_max = 0;  ///< smallest and largest of the element's DOFs
   };
+
+  // Four running sums, which the compiler keeps in one vector register: a
+  // NaN or Inf anywhere makes one of them non-finite.
+  static bool all_finite(const double* x, int n) {
+    std::array<double, 4> sum{};
+    int i = 0;
+    for (; i + 4 <= n; i += 4)
+      for (std::size_t k = 0; k < 4; ++k) sum[k] += x[i + static_cast<int>(k)];
+    for (; i < n; ++i) sum[0] += x[i];
+    return std::isfinite(sum[0] + sum[1] + sum[2] + sum[3]);
+  }
 
   static bool increments_at_round_off(double step, double previous) {
     // As the assembled solver: at the last bits, or no longer halving deep
@@ -523,7 +570,7 @@ class ContactStageSolverImpl final : public StageSolver {
       // z[m][j] = Z(d_m, j) for |j − d_m| ≤ wz.
       const int lo = std::max(0, dmax - wz), hi = std::min(nt_ - 1, dmin + wz);
       if (used == 4 && lo <= hi) {
-        for (int j = lo; j <= hi; ++j) xt_[j] -= f[0] * z[0][j] + f[1] * z[1][j] + f[2] * z[2][j] + f[3] * z[3][j];
+        subtract_rows4(xt_.data(), z, f, lo, hi);
       } else if (lo <= hi) {
         for (int m = 0; m < used; ++m)
           for (int j = lo; j <= hi; ++j) xt_[j] -= f[static_cast<std::size_t>(m)] * z[static_cast<std::size_t>(m)][j];
@@ -547,16 +594,17 @@ class ContactStageSolverImpl final : public StageSolver {
       const double* ah = s.a_hat != nullptr ? s.a_hat->data() + nv_ : nullptr;
       double *xo = x.data() + nv_, *qo = q.data() + nv_, *vo = v.data() + nv_, *ao = a.data() + nv_;
       const double cq = c_.c_q, cv = c_.c_v, ca = c_.c_a;
-      double sum = 0;
+      const double* xi = xt_.data();
       for (int i = 0; i < nt_; ++i) {
-        const double xi = xt_[i];
-        xo[i] = xi;
-        qo[i] = qh[i] + cq * xi;
-        vo[i] = vh[i] + cv * xi;
-        ao[i] = (ah != nullptr ? ah[i] : 0.0) + ca * xi;
-        sum += xi;
+        xo[i] = xi[i];
+        qo[i] = qh[i] + cq * xi[i];
+        vo[i] = vh[i] + cv * xi[i];
       }
-      finite_ = std::isfinite(sum);
+      if (ah != nullptr)
+        for (int i = 0; i < nt_; ++i) ao[i] = ah[i] + ca * xi[i];
+      else
+        for (int i = 0; i < nt_; ++i) ao[i] = ca * xi[i];
+      finite_ = all_finite(xi, nt_);
     }
     x.head(nv_) = xv_;
     if (!finite_) {
