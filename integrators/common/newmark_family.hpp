@@ -129,4 +129,16 @@ class NewmarkFamily : public Integrator {
   Eigen::VectorXd q_pred_, v_pred_, q_hat_, v_hat_, a_hat_, x_, q_stage_, v_stage_, a_stage_;
 };
 
+/// A plugin of the family: its parameters read from its study keys by
+/// `Read` (which refuses bad values at their key). Second order exactly when
+/// γ = ½ − α_m + α_f (Chung & Hulbert 1993; Newmark's γ = ½ and HHT's
+/// γ = ½ − α are the special cases), first order otherwise.
+template <NewmarkParameters (*Read)(const Parameters&)>
+class NewmarkPlugin final : public NewmarkFamily {
+ public:
+  explicit NewmarkPlugin(const Parameters& p) : NewmarkFamily(Read(p)) {}
+  int order() const override { return std::abs(p_.gamma - (0.5 - p_.alpha_m + p_.alpha_f)) <= 1e-12 ? 2 : 1; }
+  bool is_explicit() const override { return false; }
+};
+
 }  // namespace railvib::integrators

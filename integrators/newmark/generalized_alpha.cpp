@@ -25,14 +25,7 @@ railvib::integrators::NewmarkParameters read(const railvib::Parameters& p) {
   return n;
 }
 
-class GeneralizedAlpha final : public railvib::integrators::NewmarkFamily {
- public:
-  explicit GeneralizedAlpha(const railvib::Parameters& p) : NewmarkFamily(read(p)) {}
-  int order() const override { return 2; }
-  bool is_explicit() const override { return false; }
-};
-
 }  // namespace
 
 RAILVIB_INTEGRATOR_PLUGIN("generalized-alpha", "1.0.0", "Chung-Hulbert generalized-alpha, implicit, spectral radius rho_inf at infinity",
-                          GeneralizedAlpha)
+                          railvib::integrators::NewmarkPlugin<read>)

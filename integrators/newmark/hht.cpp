@@ -21,13 +21,6 @@ railvib::integrators::NewmarkParameters read(const railvib::Parameters& p) {
   return n;
 }
 
-class Hht final : public railvib::integrators::NewmarkFamily {
- public:
-  explicit Hht(const railvib::Parameters& p) : NewmarkFamily(read(p)) {}
-  int order() const override { return 2; }
-  bool is_explicit() const override { return false; }
-};
-
 }  // namespace
 
-RAILVIB_INTEGRATOR_PLUGIN("hht", "2.0.0", "Hilber-Hughes-Taylor alpha, implicit, numerical damping of high frequencies", Hht)
+RAILVIB_INTEGRATOR_PLUGIN("hht", "2.0.0", "Hilber-Hughes-Taylor alpha, implicit, numerical damping of high frequencies", railvib::integrators::NewmarkPlugin<read>)

@@ -20,13 +20,6 @@ railvib::integrators::NewmarkParameters read(const railvib::Parameters& p) {
   return n;
 }
 
-class Newmark final : public railvib::integrators::NewmarkFamily {
- public:
-  explicit Newmark(const railvib::Parameters& p) : NewmarkFamily(read(p)) {}
-  int order() const override { return p_.gamma == 0.5 ? 2 : 1; }
-  bool is_explicit() const override { return false; }
-};
-
 }  // namespace
 
-RAILVIB_INTEGRATOR_PLUGIN("newmark", "2.0.0", "Newmark beta-gamma, implicit (default: average acceleration)", Newmark)
+RAILVIB_INTEGRATOR_PLUGIN("newmark", "2.0.0", "Newmark beta-gamma, implicit (default: average acceleration)", railvib::integrators::NewmarkPlugin<read>)

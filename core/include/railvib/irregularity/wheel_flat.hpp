@@ -20,7 +20,7 @@ namespace railvib::irregularity {
 struct WheelFlat {
   int wheelset = 0;                ///< index, 0 = leading
   double length_m = 0;             ///< L, along the tread
-  std::optional<double> depth_m;   ///< d; default L²/(16R)
+  std::optional<double> depth_m{};  ///< d; default L²/(16R)
   double wheel_radius_m = 0.46;    ///< R, the rolling radius
 
   /// d [m].
