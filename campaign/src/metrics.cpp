@@ -1,5 +1,6 @@
 #include <railvib/campaign/metrics.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 
@@ -30,7 +31,7 @@ std::vector<std::pair<std::string, double>> case_metrics(const CaseResult& c) {
     m.emplace_back("axle_peak_hz", c.axle_peak_hz);
     m.emplace_back("half_axle_suppression", c.suppression);
   }
-  if (!c.velocity_m_s.empty()) m.emplace_back("velocity_peak_" + at(c.receivers_m.front()) + "_hz", c.velocity_peak_hz);
+  if (!c.receivers_m.empty()) m.emplace_back("velocity_peak_" + at(c.receivers_m.front()) + "_hz", c.velocity_peak_hz);
   return m;
 }
 
@@ -38,23 +39,29 @@ std::vector<MetricRow> campaign_metrics(const Plan& plan, const CampaignResult& 
   std::vector<MetricRow> rows;
   // Case indices per (configuration, point, smooth), in seed order.
   std::map<std::tuple<std::size_t, std::size_t, bool>, std::vector<std::size_t>> groups;
+  // A failed case counts nowhere; a difference needs both runs of its seed.
   for (std::size_t i = 0; i < plan.cases.size(); ++i) {
     const auto& k = plan.cases[i];
     groups[{k.configuration, k.point, k.sample.smooth}].push_back(i);
   }
+  auto ok = [&](std::size_t i) { return result.cases[i].ok; };
   auto collect = [&](const std::vector<std::size_t>& cases, auto&& value) {
     std::vector<double> v;
-    for (std::size_t i : cases) value(result.cases[i], v);
+    for (std::size_t i : cases)
+      if (ok(i)) value(result.cases[i], v);
     return v;
   };
   for (const auto& [key, cases] : groups) {
     const auto [ci, pi, smooth] = key;
     const std::string& name = plan.configurations[ci].name;
-    // Per-case metrics, by name (in the order of the first case).
-    const auto names = case_metrics(result.cases[cases.front()]);
+    // Per-case metrics, by name (in the order of the first case that ran).
+    const auto first_ok = std::find_if(cases.begin(), cases.end(), ok);
+    if (first_ok == cases.end()) continue;
+    const auto names = case_metrics(result.cases[*first_ok]);
     for (std::size_t m = 0; m < names.size(); ++m) {
       MetricRow r{names[m].first, name, pi, smooth, {}, {}};
       for (std::size_t i : cases) {
+        if (!ok(i)) continue;
         const auto all = case_metrics(result.cases[i]);
         r.values.push_back(m < all.size() && all[m].first == r.metric ? all[m].second : NAN);
       }
@@ -74,7 +81,8 @@ std::vector<MetricRow> campaign_metrics(const Plan& plan, const CampaignResult& 
     const std::string diff = name + "-" + plan.configurations[plan.reference].name;
     auto paired = [&](const std::string& metric, auto&& value) {
       MetricRow r{metric, diff, pi, smooth, {}, {}};
-      for (std::size_t s = 0; s < cases.size(); ++s) value(result.cases[cases[s]], result.cases[ref->second[s]], r.values);
+      for (std::size_t s = 0; s < cases.size(); ++s)
+        if (ok(cases[s]) && ok(ref->second[s])) value(result.cases[cases[s]], result.cases[ref->second[s]], r.values);
       rows.push_back(std::move(r));
     };
     paired("diff_central_peak_percent", [](const CaseResult& x, const CaseResult& b, std::vector<double>& v) {
@@ -87,7 +95,7 @@ std::vector<MetricRow> campaign_metrics(const Plan& plan, const CampaignResult& 
       for (int s = x.nominal_first; s <= x.nominal_last && static_cast<std::size_t>(s) < b.sleeper_peak_n.size(); ++s)
         v.push_back(relative_percent(x.sleeper_peak_n[static_cast<std::size_t>(s)], b.sleeper_peak_n[static_cast<std::size_t>(s)]));
     });
-    const auto& first = result.cases[cases.front()];
+    const auto& first = result.cases[*first_ok];
     for (std::size_t j = 0; j < first.receivers_m.size(); ++j) {
       paired("diff_ppv_" + at(first.receivers_m[j]) + "_percent", [j](const CaseResult& x, const CaseResult& b, std::vector<double>& v) {
         v.push_back(j < x.ppv_m_s.size() && j < b.ppv_m_s.size() ? relative_percent(x.ppv_m_s[j], b.ppv_m_s[j]) : NAN);

@@ -8,13 +8,25 @@ namespace railvib::campaign {
 
 namespace fs = std::filesystem;
 
-OutputTree::OutputTree(fs::path target) : target_(fs::absolute(std::move(target)).lexically_normal()) {
-  if (target_.filename().empty()) target_ = target_.parent_path();
+namespace {
+fs::path normal_target(const fs::path& t) {
+  fs::path p = fs::absolute(t).lexically_normal();
+  return p.filename().empty() ? p.parent_path() : p;
+}
+}  // namespace
+
+fs::path OutputTree::staging_for(const fs::path& target) {
+  const fs::path t = normal_target(target);
+  return t.parent_path() / ("." + t.filename().string() + ".railvib-partial");
+}
+
+OutputTree::OutputTree(fs::path target, bool resume) : target_(normal_target(target)), staging_(staging_for(target_)) {
   std::error_code ec;
   fs::create_directories(target_.parent_path(), ec);
   if (ec) throw InputError({target_.parent_path().string(), 0, 0}, "", "cannot create this folder: " + ec.message());
-  staging_ = target_.parent_path() / ("." + target_.filename().string() + ".railvib-partial-" + std::to_string(::getpid()));
-  fs::remove_all(staging_, ec);
+  if (!resume) fs::remove_all(staging_, ec);
+  else if (!fs::is_directory(staging_) && fs::is_directory(target_)) fs::rename(target_, staging_, ec);
+  if (ec) throw InputError({staging_.string(), 0, 0}, "", "cannot prepare this folder: " + ec.message());
   fs::create_directories(staging_, ec);
   if (ec) throw InputError({staging_.string(), 0, 0}, "", "cannot create this folder: " + ec.message());
 }

@@ -418,7 +418,7 @@ void write_statistics(const fs::path& file, const std::vector<MetricRow>& rows) 
 void write_summary(const fs::path& file, const Plan& p, const CampaignResult& r) {
   std::vector<std::string> header{"case", "configuration"};
   for (const auto& s : p.sweeps) header.push_back(s.key);
-  header.push_back("rail"), header.push_back("seed");
+  header.push_back("rail"), header.push_back("status"), header.push_back("error"), header.push_back("seed");
   // The metric names of the widest case (every case of a campaign has the same receivers).
   std::vector<std::string> names;
   for (const auto& c : r.cases) {
@@ -439,8 +439,10 @@ void write_summary(const fs::path& file, const Plan& p, const CampaignResult& r)
       text.push_back(v);
     }
     text.push_back(k.sample.smooth ? "smooth" : "irregular");
+    text.push_back(r.cases[i].ok ? "ok" : "failed");
+    text.push_back(r.cases[i].error);
     std::vector<double> values{k.sample.smooth ? NAN : static_cast<double>(k.sample.seed)};
-    const auto m = case_metrics(r.cases[i]);
+    const auto m = r.cases[i].ok ? case_metrics(r.cases[i]) : std::vector<std::pair<std::string, double>>{};
     for (const auto& n : names) {
       double v = NAN;
       for (const auto& x : m)
@@ -591,9 +593,19 @@ void write_report(const Plan& p, const CampaignResult& r, const fs::path& folder
   write_summary(folder / "summary.csv", p, r);
   const fs::path figs = folder / "figures";
   fs::create_directories(figs);
-  std::vector<Figure> figures{fig09(p, r, figs), fig13a(p, r, figs), fig13b(p, r, figs), fig14(p, r, figs)};
-  for (auto& f : fig15_17(p, r, figs)) figures.push_back(std::move(f));
-  if (!r.cases.front().receivers_m.empty()) figures.push_back(fig18(p, rows, r, figs));
+  // The time-series figures need every shown run; a failed one leaves them out.
+  std::string missing;
+  for (std::size_t i = 0; i < p.configurations.size(); ++i)
+    for (bool smooth : {false, true})
+      if (const Case* c = shown(p, i, smooth); !r.cases[index_of(p, c)].ok && missing.find(c->folder + ",") == std::string::npos) missing += c->folder + ",";
+  std::vector<Figure> figures{fig09(p, r, figs)};
+  if (missing.empty()) {
+    for (auto& f : {fig13a(p, r, figs), fig13b(p, r, figs), fig14(p, r, figs)}) figures.push_back(f);
+    for (auto& f : fig15_17(p, r, figs)) figures.push_back(std::move(f));
+    if (!r.cases.front().receivers_m.empty()) figures.push_back(fig18(p, rows, r, figs));
+  } else if (o.warn) {
+    o.warn("figures 13-18 left out: the run(s) they show failed (" + missing.substr(0, missing.size() - 1) + ")");
+  }
   for (auto& f : sweep_figures(p, rows, r, figs)) figures.push_back(std::move(f));
   for (const auto& f : figures) {
     std::ofstream gp(figs / (f.name + ".gp"));
@@ -614,6 +626,12 @@ void write_report(const Plan& p, const CampaignResult& r, const fs::path& folder
   md << "Configurations: ";
   for (std::size_t i = 0; i < p.configurations.size(); ++i) md << (i ? "; " : "") << "**" << legend(p, i) << "** (`" << p.configurations[i].name << "/`)";
   md << ". Differences are taken against " << p.configurations[p.reference].name << ".\n\n";
+  if (r.failed > 0) {
+    md << "**" << r.failed << " of " << p.cases.size() << " runs failed**; they count in no statistic (summary.csv gives each one's `error`):";
+    for (std::size_t i = 0; i < p.cases.size(); ++i)
+      if (!r.cases[i].ok) md << " `" << p.cases[i].folder << "`";
+    md << ".\n\n";
+  }
   findings_table(md, p, rows, r);
   parameter_table(md, p, o);
   md << "## Statistics (first sweep point)\n\n| metric | configuration | rail | n | mean | sd | min | max |\n|---|---|---|---|---|---|---|---|\n";

@@ -6,10 +6,13 @@
 #include <map>
 #include <memory>
 #include <atomic>
+#include <future>
 #include <mutex>
+#include <optional>
 
 #include <railvib/analysis/vibration_metrics.hpp>
 #include <railvib/campaign/case_files.hpp>
+#include <railvib/campaign/case_record.hpp>
 #include <railvib/campaign/spectral_peak.hpp>
 #include <railvib/core/parallel.hpp>
 #include <railvib/io/csv.hpp>
@@ -81,16 +84,24 @@ std::string site_key(const propagation::Site& s, std::size_t sleepers, std::size
 
 class StageClock {
  public:
-  StageClock(CampaignResult& r, const RunOptions& o, std::string name)
-      : r_(r), o_(o), name_(std::move(name)), t0_(Clock::now()) {
-    report(0);
+  /// `start` = false: the stage starts at start() (its first report then).
+  StageClock(CampaignResult& r, const RunOptions& o, std::string name, bool start = true) : r_(r), o_(o), name_(std::move(name)) {
+    if (start) this->start();
   }
-  ~StageClock() {
+  ~StageClock() { finish(); }
+  void finish() {
+    if (!started_) return;
     report(1);
     r_.stages.push_back({name_, seconds_since(t0_)});
+    started_ = false;
+  }
+  void start() {
+    t0_ = Clock::now();
+    started_ = true;
+    report(0);
   }
   void report(double fraction) {
-    if (!o_.progress) return;
+    if (!o_.progress || !started_) return;
     std::lock_guard lock(m_);
     o_.progress(name_, fraction);
   }
@@ -100,6 +111,7 @@ class StageClock {
   const RunOptions& o_;
   std::string name_;
   Clock::time_point t0_;
+  std::atomic<bool> started_ = false;
   std::mutex m_;
 };
 
@@ -111,16 +123,172 @@ std::pair<int, int> nominal_sleepers(const track::TrackConfig& t) {
   return {first, last};
 }
 
+bool shows_series(const Plan& plan, std::size_t i) {
+  // As report.cpp's shown(): the first case of the configuration at point 0,
+  // and the first of each rail (irregular, smooth).
+  const Case& k = plan.cases[i];
+  if (k.point != 0) return false;
+  bool first = true, first_of_rail = true;
+  for (std::size_t j = 0; j < i; ++j) {
+    const Case& c = plan.cases[j];
+    if (c.configuration != k.configuration || c.point != 0) continue;
+    first = false;
+    if (c.sample.smooth == k.sample.smooth) first_of_rail = false;
+  }
+  return first || first_of_rail;
+}
+
+namespace {
+
+// Every case in this process, on `threads` workers.
+class LocalDistributor final : public CaseDistributor {
+ public:
+  explicit LocalDistributor(int threads) : threads_(threads) {}
+  bool root() const override { return true; }
+  int size() const override { return 1; }
+  void run(const std::vector<std::size_t>& todo, const std::function<void()>& first,
+           const std::function<std::string(std::size_t)>& work,
+           const std::function<void(std::size_t, std::string&&)>& gather) override {
+    first();
+    std::mutex m;
+    parallel_for(todo.size(), worker_count(threads_, todo.size()), Schedule::interleaved, [&](std::size_t n, int) {
+      std::string record = work(todo[n]);
+      std::lock_guard lock(m);
+      gather(todo[n], std::move(record));
+    });
+  }
+  void barrier() override {}
+
+ private:
+  int threads_;
+};
+
+// Soil transfer functions per site and record shape, built once in this
+// process by the first case that needs them (the others wait for it).
+class FreeFieldModels {
+ public:
+  explicit FreeFieldModels(const RunOptions& o) : o_(o) {}
+  std::shared_ptr<const propagation::FreeFieldModel> get(const propagation::Site& site, const soil::GroundForces& f, CaseResult& c) {
+    const std::string key = site_key(site, f.sleeper.size(), f.time_s.size(), f.dt_s());
+    std::shared_ptr<Slot> slot;
+    bool build = false;
+    {
+      std::lock_guard lock(m_);
+      auto& s = slots_[key];
+      if (!s) s = std::make_shared<Slot>(), build = true;
+      slot = s;
+    }
+    if (build) {
+      try {
+        auto model = o_.cache_dir.empty()
+                         ? std::make_shared<const propagation::FreeFieldModel>(site, f.sleeper, f.time_s.size(), f.dt_s(), o_.free_field)
+                         : std::make_shared<const propagation::FreeFieldModel>(site, f.sleeper, f.time_s.size(), f.dt_s(), o_.free_field,
+                                                                               o_.cache_dir);
+        c.free_field_built = true;
+        c.free_field_from_cache = model->from_cache();
+        slot->value.set_value(std::move(model));
+      } catch (...) {
+        slot->value.set_exception(std::current_exception());
+      }
+    }
+    return slot->future.get();
+  }
+
+ private:
+  struct Slot {
+    std::promise<std::shared_ptr<const propagation::FreeFieldModel>> value;
+    std::shared_future<std::shared_ptr<const propagation::FreeFieldModel>> future{value.get_future().share()};
+  };
+  const RunOptions& o_;
+  std::mutex m_;
+  std::map<std::string, std::shared_ptr<Slot>> slots_;
+};
+
+// Simulation, free field and analysis of case `k`, its files in `dir`.
+void run_case(const Plan& plan, const Case& k, const fs::path& dir, FreeFieldModels& models, CaseResult& c,
+              const std::function<void(double)>& advance) {
+  constexpr double kSimulationShare = 0.7;  // of a case's progress bar (the rest: free field)
+  fs::create_directories(dir);
+  Study st = *k.study;
+  (void)st.require_simulation();
+  auto& sim = *st.simulation;
+  sim.options.progress = [&, last = std::size_t{0}](std::size_t done, std::size_t total) mutable {
+    if (done - last >= total / 50 || done == total) advance(kSimulationShare * static_cast<double>(done) / static_cast<double>(total)), last = done;
+  };
+  auto t0 = Clock::now();
+  soil::GroundForces forces;
+  {
+    const coupled::SimulationResult r = coupled::simulate(st);
+    c.simulate_s = seconds_since(t0);
+    const auto& tc = st.require_track();
+    reduce_forces(r, tc, c);
+    const auto& vc = st.require_vehicle();
+    c.train = train_geometry(vc.composition, vc.speed_m_s);
+    spectral_lines(c);
+    if (k.sample.smooth || k.folder == plan.point_folder(k.configuration, k.point)) {
+      write_time_table(dir / "ground_forces.csv", "sleeper_", r.time_s, r.ground_force_n);
+    } else {
+      // Further samples keep the central sleeper only (160 columns per sample add up).
+      io::CsvWriter csv(dir / "central_force.csv", {"time_s", "sleeper_" + std::to_string(c.central_sleeper)});
+      for (std::size_t s = 0; s < c.time_s.size(); ++s) csv.row({c.time_s[s], c.central_force_n[s]});
+      csv.close();
+    }
+    write_time_table(dir / "contact_forces.csv", "wheelset_", r.time_s, r.contact_force_n);
+    forces = coupled::to_ground_forces(r);
+  }
+  advance(kSimulationShare);
+  if (!st.soil || st.soil->receivers_m.empty()) return;
+
+  t0 = Clock::now();
+  const auto& tc = st.require_track();
+  soil::Footprint fp{tc.sleeper_length_m, tc.sleeper_width_m};
+  if (!(fp.length_m > 0 && fp.width_m > 0)) fp = {};
+  const propagation::Site site{st.soil->layers, fp, tc.spacing_m, tc.sleepers / 2, st.soil->receivers_m};
+  const auto model = models.get(site, forces, c);
+  const auto r = model->velocity(forces, 1);
+  c.receivers_m = model->site().receivers_m;
+  c.velocity_m_s = r.velocity_m_s;
+  for (const auto& v : c.velocity_m_s) {
+    const auto vm = analysis::vibration_metrics(v, c.dt_s, 1e3);
+    c.ppv_m_s.push_back(vm.ppv);
+    c.kb_fmax.push_back(vm.kb_fmax);
+  }
+  if (c.receivers_m.size() >= 3) {
+    try {
+      c.ppv_fit = analysis::fit_power_law(c.receivers_m, c.ppv_m_s);
+      c.kb_fit = analysis::fit_power_law(c.receivers_m, c.kb_fmax);
+      c.has_fits = true;
+    } catch (const InputError&) {
+      c.has_fits = false;  // e.g. a silent receiver: no fit, reported as missing
+    }
+  }
+  const auto s = padded_spectrum(c.velocity_m_s.front(), c.dt_s);
+  c.velocity_peak_hz = peak_in_band(s, 2.0, std::min(100.0, 0.45 / c.dt_s)).frequency_hz;
+  write_free_field(dir, c);
+  c.free_field_s = seconds_since(t0);
+}
+
+// One line for summary.csv: no commas, quotes or line breaks.
+std::string one_line(std::string s) {
+  for (char& ch : s)
+    if (ch == ',' || ch == '\n' || ch == '\r' || ch == '"') ch = ch == ',' ? ';' : ' ';
+  return s;
+}
+
+}  // namespace
+
 CampaignResult run_plan(const Plan& plan, const fs::path& folder, const RunOptions& options) {
   CampaignResult out;
   const std::size_t C = plan.cases.size(), P = plan.points.size();
-  out.cases.resize(C);
-  const int workers = worker_count(options.threads, C);
-  for (const auto& c : plan.cases) fs::create_directories(folder / c.folder);
+  LocalDistributor local(options.threads);
+  CaseDistributor& dist = options.distributor ? *options.distributor : local;
+  const bool root = dist.root();
+  if (root) out.cases.resize(C);
 
   // 1. Receptance of each configuration at each sweep point (the first
-  // case's study), and the references of Fig. 9 on the reference track.
-  {
+  // case's study), and the references of Fig. 9 on the reference track: on
+  // the root, before its share of the cases.
+  auto receptances = [&] {
     StageClock clock(out, options, "receptance");
     out.receptance.resize(plan.configurations.size() * P);
     std::vector<const Case*> first(out.receptance.size(), nullptr);
@@ -150,121 +318,97 @@ CampaignResult run_plan(const Plan& plan, const fs::path& folder, const RunOptio
     }
     std::atomic<std::size_t> done = 0;
     // Longest first: the soil-coupled reference, if any, is the last job.
-    parallel_for(jobs.size(), worker_count(options.threads, jobs.size()), Schedule::interleaved, [&](std::size_t n, int) {
+    // Under MPI the root has one worker here: the other ranks are busy with cases.
+    const int threads = dist.size() > 1 ? 1 : options.threads;
+    parallel_for(jobs.size(), worker_count(threads, jobs.size()), Schedule::interleaved, [&](std::size_t n, int) {
       const Job& j = jobs[jobs.size() - 1 - n];
       const track::TrackModel model(j.study->require_track(), j.foundation);
       auto& r = *j.result;
       r.frequency_hz = (j.study->receptance ? *j.study->receptance : ReceptanceConfig{}).frequencies_hz();
       r.receptance = track::track_receptance(model, r.frequency_hz, 1);
-      if (!j.file.empty()) write_receptance(j.file, r.frequency_hz, r.receptance);
+      if (!j.file.empty()) {
+        fs::create_directories(j.file.parent_path());
+        write_receptance(j.file, r.frequency_hz, r.receptance);
+      }
       clock.report(static_cast<double>(++done) / static_cast<double>(jobs.size()));
     });
-  }
+  };
 
-  // 2. Simulations; the ground forces are kept for the free field.
-  std::vector<soil::GroundForces> forces(C);
-  {
-    StageClock clock(out, options, "simulation");
-    std::vector<double> fraction(C, 0.0);
-    std::mutex m;
-    auto advance = [&](std::size_t i, double f) {
-      double total = 0;
-      {
-        std::lock_guard lock(m);
-        fraction[i] = f;
-        for (double x : fraction) total += x;
-      }
-      clock.report(total / static_cast<double>(C));
-    };
-    parallel_for(C, workers, Schedule::interleaved, [&](std::size_t i, int) {
-      const Case& k = plan.cases[i];
-      Study st = *k.study;
-      (void)st.require_simulation();
-      auto& sim = *st.simulation;
-      sim.options.progress = [&, i, last = std::size_t{0}](std::size_t done, std::size_t total) mutable {
-        if (done - last >= total / 50 || done == total) advance(i, static_cast<double>(done) / static_cast<double>(total)), last = done;
-      };
-      const auto t0 = Clock::now();
-      const coupled::SimulationResult r = coupled::simulate(st);
-      CaseResult& c = out.cases[i];
-      c.simulate_s = seconds_since(t0);
-      const auto& tc = st.require_track();
-      reduce_forces(r, tc, c);
-      const auto& vc = st.require_vehicle();
-      c.train = train_geometry(vc.composition, vc.speed_m_s);
-      spectral_lines(c);
-      const fs::path dir = folder / k.folder;
-      if (k.sample.smooth || k.folder == plan.point_folder(k.configuration, k.point)) {
-        write_time_table(dir / "ground_forces.csv", "sleeper_", r.time_s, r.ground_force_n);
-      } else {
-        // Further samples keep the central sleeper only (160 columns per sample add up).
-        io::CsvWriter csv(dir / "central_force.csv", {"time_s", "sleeper_" + std::to_string(c.central_sleeper)});
-        for (std::size_t s = 0; s < c.time_s.size(); ++s) csv.row({c.time_s[s], c.central_force_n[s]});
-        csv.close();
-      }
-      write_time_table(dir / "contact_forces.csv", "wheelset_", r.time_s, r.contact_force_n);
-      forces[i] = coupled::to_ground_forces(r);
-    });
-  }
-
-  // 3. Free field: one set of soil transfer functions per distinct site and record shape.
-  {
-    StageClock clock(out, options, "free field");
-    std::map<std::string, std::shared_ptr<const propagation::FreeFieldModel>> models;
-    std::vector<std::shared_ptr<const propagation::FreeFieldModel>> model_of(C);
-    for (std::size_t i = 0; i < C; ++i) {
-      const Study& st = *plan.cases[i].study;
-      if (!st.soil || st.soil->receivers_m.empty()) continue;
-      const auto& tc = st.require_track();
-      soil::Footprint fp{tc.sleeper_length_m, tc.sleeper_width_m};
-      if (!(fp.length_m > 0 && fp.width_m > 0)) fp = {};
-      propagation::Site site{st.soil->layers, fp, tc.spacing_m, tc.sleepers / 2, st.soil->receivers_m};
-      const std::string key = site_key(site, forces[i].sleeper.size(), forces[i].time_s.size(), forces[i].dt_s());
-      auto& m = models[key];
-      if (!m) {
-        const auto& f = forces[i];
-        m = options.cache_dir.empty()
-                ? std::make_shared<const propagation::FreeFieldModel>(site, f.sleeper, f.time_s.size(), f.dt_s(), options.free_field)
-                : std::make_shared<const propagation::FreeFieldModel>(site, f.sleeper, f.time_s.size(), f.dt_s(), options.free_field,
-                                                                      options.cache_dir);
-        out.free_field_cached += m->from_cache() ? 1 : 0;
-      }
-      model_of[i] = m;
-    }
-    out.free_field_models = models.size();
-    clock.report(0.5);
-    std::size_t done = 0;
-    std::mutex m;
-    parallel_for(C, workers, Schedule::interleaved, [&](std::size_t i, int) {
-      if (!model_of[i]) return;
-      const auto t0 = Clock::now();
-      const auto r = model_of[i]->velocity(forces[i], 1);
-      CaseResult& c = out.cases[i];
-      c.receivers_m = model_of[i]->site().receivers_m;
-      c.velocity_m_s = r.velocity_m_s;
-      for (const auto& v : c.velocity_m_s) {
-        const auto vm = analysis::vibration_metrics(v, c.dt_s, 1e3);
-        c.ppv_m_s.push_back(vm.ppv);
-        c.kb_fmax.push_back(vm.kb_fmax);
-      }
-      if (c.receivers_m.size() >= 3) {
-        try {
-          c.ppv_fit = analysis::fit_power_law(c.receivers_m, c.ppv_m_s);
-          c.kb_fit = analysis::fit_power_law(c.receivers_m, c.kb_fmax);
-          c.has_fits = true;
-        } catch (const InputError&) {
-          c.has_fits = false;  // e.g. a silent receiver: no fit, reported as missing
+  // 2. The cases, whole; those already complete (--resume) are read back.
+  std::vector<std::size_t> todo;
+  std::vector<std::uint64_t> hash(C);
+  for (std::size_t i = 0; i < C; ++i) hash[i] = case_hash(plan, i, options.free_field);
+  if (root) {
+      for (std::size_t i = 0; i < C; ++i) {
+      if (options.resume) {
+        if (auto record = read_case_marker(folder / plan.cases[i].folder, hash[i])) {
+          try {
+            CaseResult c = decode_case(*record);
+            if (!shows_series(plan, i)) {
+              std::vector<double>().swap(c.time_s), std::vector<double>().swap(c.central_force_n);
+              std::vector<double>().swap(c.distribution_n), std::vector<std::vector<double>>().swap(c.velocity_m_s);
+            }
+            c.free_field_built = c.free_field_from_cache = false;  // not in this run
+            out.cases[i] = std::move(c);
+            ++out.resumed;
+            continue;
+          } catch (const NumericalError&) {
+            // a corrupt marker: the case runs again
+          }
         }
       }
-      const auto s = padded_spectrum(c.velocity_m_s.front(), c.dt_s);
-      c.velocity_peak_hz = peak_in_band(s, 2.0, std::min(100.0, 0.45 / c.dt_s)).frequency_hz;
-      write_free_field(folder / plan.cases[i].folder, c);
-      c.free_field_s = seconds_since(t0);
-      std::vector<double>().swap(forces[i].time_s);
-      std::vector<std::vector<double>>().swap(forces[i].force_n);
+      todo.push_back(i);
+    }
+  }
+  FreeFieldModels models(options);
+  std::mutex m;
+  std::vector<double> fraction(C, 1.0);  // of each case; the resumed ones are done
+  for (std::size_t i : todo) fraction[i] = 0;
+  StageClock clock(out, options, "cases", false);
+  auto advance = [&](std::size_t i, double f, bool own) {
+    double total = 0;
+    {
       std::lock_guard lock(m);
-      clock.report(0.5 + 0.5 * static_cast<double>(++done) / static_cast<double>(C));
-    });
+      fraction[i] = f;
+      for (double x : fraction) total += x;
+    }
+    if (own && options.case_progress) options.case_progress(plan.cases[i].folder, f);
+    clock.report(total / static_cast<double>(C));
+  };
+  auto work = [&](std::size_t i) {
+    const Case& k = plan.cases[i];
+    CaseResult c;
+    try {
+      run_case(plan, k, folder / k.folder, models, c, [&](double f) { advance(i, f, true); });
+      write_case_marker(folder / k.folder, hash[i], encode_case(c, true));
+    } catch (const Error& e) {
+      c = CaseResult{};
+      c.ok = false;
+      c.error = one_line(e.what());
+    }
+    advance(i, 1, true);
+    return encode_case(c, shows_series(plan, i));
+  };
+  auto gather = [&](std::size_t i, std::string&& record) {
+    out.cases[i] = decode_case(record);
+    if (fraction[i] < 1) advance(i, 1, false);  // a case of another process
+  };
+  auto first = [&] {
+    receptances();
+    clock.start();
+  };
+  dist.run(todo, first, work, gather);
+  clock.finish();
+  if (root) {
+    for (const auto& c : out.cases) {
+      out.free_field_models += c.free_field_built ? 1 : 0;
+      out.free_field_cached += c.free_field_from_cache ? 1 : 0;
+      out.failed += c.ok ? 0 : 1;
+    }
+    double sim = 0, ff = 0;
+    for (const auto& c : out.cases) sim += c.simulate_s, ff += c.free_field_s;
+    out.stages.push_back({"simulation (CPU, sum over runs)", sim});
+    out.stages.push_back({"free field (CPU, sum over runs)", ff});
   }
   return out;
 }

@@ -20,8 +20,20 @@ StudyRunSummary run_study(const std::filesystem::path& file, const std::filesyst
   const auto t0 = Clock::now();
   const Plan plan = read_plan(file, options.overrides, options.seeds);
   const double plan_s = seconds_since(t0);
-  OutputTree out(out_dir);
-  const CampaignResult result = run_plan(plan, out.staging(), options.run);
+  CaseDistributor* dist = options.run.distributor;
+  RunOptions run = options.run;
+  run.resume = options.resume;
+  if (dist && !dist->root()) {
+    dist->barrier();  // rank 0 has prepared the staging folder
+    (void)run_plan(plan, OutputTree::staging_for(out_dir), run);
+    StudyRunSummary s;
+    s.root = false;
+    s.total_s = seconds_since(t0);
+    return s;
+  }
+  OutputTree out(out_dir, options.resume);
+  if (dist) dist->barrier();
+  const CampaignResult result = run_plan(plan, out.staging(), run);
   const auto t1 = Clock::now();
   ReportOptions ro;
   ro.plots = options.plots && io::gnuplot_available();
@@ -39,6 +51,8 @@ StudyRunSummary run_study(const std::filesystem::path& file, const std::filesyst
   s.stages.push_back({"report", seconds_since(t1)});
   s.total_s = seconds_since(t0);
   s.report = out.target() / "report.md";
+  s.failed = result.failed;
+  s.resumed = result.resumed;
   return s;
 }
 

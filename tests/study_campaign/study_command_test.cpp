@@ -215,7 +215,7 @@ TEST_CASE("a speed sweep on a smooth rail: the quasi-static peak ground force ha
   const auto r = run_cli("study '" + study.string() + "' -o '" + (dir.path / "out").string() + "'" + kShortOptions, dir);
   INFO(r.err);
   REQUIRE(r.exit_code == 0);
-  const auto t = io::read_csv(dir.path / "out" / "summary.csv", {"case", "configuration", "rail"});
+  const auto t = io::read_csv(dir.path / "out" / "summary.csv", {"case", "configuration", "rail", "status", "error"});
   REQUIRE(t.rows() == 3);
   const auto& speed = t.column("vehicle.speed_kmh");
   const auto& peak = t.column("central_peak_n");

@@ -6,11 +6,18 @@
 // library; each case's files (the CSV contracts of `railvib receptance`,
 // `simulate` and `freefield`, DESIGN §6) are written into `folder`.
 //
-// Stages run one after the other, the cases of a stage in parallel
-// (parallel_for, cases interleaved over `threads` workers, each case on one
-// thread): so a case's numbers do not depend on the thread count, bit for
-// bit. The soil transfer functions (the free field's costly part) are built
-// once per distinct site and record shape and shared by every case of it.
+// First the receptances (one per configuration and sweep point), then the
+// cases, each whole (simulation, free field, analysis, its files and its
+// completion marker, case_record.hpp) on one worker: the cases are shared
+// among `threads` workers of this process, or among MPI ranks by a
+// CaseDistributor (docs/mpi.md). A case's numbers depend on nothing but the
+// case, so they are the same, bit for bit, for any thread or rank count and
+// any completion order. The soil transfer functions (the free field's costly
+// part) are built once per distinct site and record shape in each process
+// and shared by every case of it there.
+//
+// A case that throws railvib::Error is recorded as failed with its reason
+// (CaseResult::ok, error) and the others go on.
 #include <filesystem>
 #include <functional>
 #include <string>
@@ -26,6 +33,30 @@ namespace railvib::campaign {
 
 /// Called as stages and cases advance: (stage, fraction done 0..1).
 using ProgressFn = std::function<void(const std::string& stage, double fraction)>;
+/// Called as one case advances: (its folder, fraction done 0..1; 1 when it is finished).
+using CaseProgressFn = std::function<void(const std::string& folder, double fraction)>;
+
+/// Shares the cases of a plan among processes (docs/mpi.md). run_plan() uses
+/// the local one (this process, `threads` workers) unless given another
+/// (campaign/mpi.hpp makes the MPI one).
+class CaseDistributor {
+ public:
+  virtual ~CaseDistributor() = default;
+  /// This process gathers the results and writes the report.
+  [[nodiscard]] virtual bool root() const = 0;
+  /// Number of processes.
+  [[nodiscard]] virtual int size() const = 0;
+  /// On the root, `first()` runs first on the root's compute side; then
+  /// every case of `todo` (root's list; other processes pass anything) is run
+  /// exactly once by `work(i)` in some process, which returns its record
+  /// (case_record.hpp); the root calls `gather(i, record)` for each, one at a
+  /// time. Returns when every case is done (on every process).
+  virtual void run(const std::vector<std::size_t>& todo, const std::function<void()>& first,
+                   const std::function<std::string(std::size_t)>& work,
+                   const std::function<void(std::size_t, std::string&&)>& gather) = 0;
+  /// Waits for every process.
+  virtual void barrier() = 0;
+};
 
 struct RunOptions {
   int threads = 0;  ///< workers for the cases of a stage (≤ 0: the hardware's)
@@ -34,10 +65,19 @@ struct RunOptions {
   /// see propagation::FreeFieldModel.
   std::filesystem::path cache_dir{};
   ProgressFn progress{};
+  CaseProgressFn case_progress{};
+  /// Skip the cases whose folder under `folder` holds a completion marker
+  /// with the case's parameter hash (case_record.hpp); their records are read
+  /// back from it.
+  bool resume = false;
+  /// Shares the cases among processes (nullptr: all in this one).
+  CaseDistributor* distributor = nullptr;
 };
 
 /// The per-case numbers the statistics and the report use.
 struct CaseResult {
+  bool ok = true;     ///< false: the case threw railvib::Error, `error` says why, the numbers are unset
+  std::string error;
   double dt_s = 0;
   std::vector<double> time_s;
   int central_sleeper = 0;
@@ -57,6 +97,8 @@ struct CaseResult {
   bool has_fits = false;
   analysis::PowerLawFit ppv_fit, kb_fit;
   double simulate_s = 0, free_field_s = 0;
+  bool free_field_built = false;       ///< this case built its soil transfer functions (the first of its site in its process)
+  bool free_field_from_cache = false;  ///< … and read them from the cache
 };
 
 struct ConfigurationReceptance {
@@ -76,9 +118,16 @@ struct CampaignResult {
     double seconds = 0;
   };
   std::vector<Stage> stages;
-  std::size_t free_field_models = 0;  ///< distinct soil transfer-function sets used
+  std::size_t free_field_models = 0;  ///< soil transfer-function sets built or read (each process its own)
   std::size_t free_field_cached = 0;  ///< of which read from the cache
+  std::size_t resumed = 0;            ///< cases read back from their completion marker
+  std::size_t failed = 0;             ///< cases that failed (CaseResult::ok false)
 };
+
+/// Whether the report draws this case's time series (the first run of each
+/// configuration at the first sweep point, its first irregular and its
+/// smooth run); the others keep their scalars only (report.hpp).
+[[nodiscard]] bool shows_series(const Plan& plan, std::size_t i);
 
 /// The nominal part of a track: sleepers [2·n_t, n − 1 − 2·n_t], n_t the
 /// transition sleepers at each end (one transition length clear of the
@@ -86,7 +135,9 @@ struct CampaignResult {
 /// track when that leaves fewer than 3.
 [[nodiscard]] std::pair<int, int> nominal_sleepers(const track::TrackConfig& t);
 
-/// Runs every case of `plan`, writing its files under `folder`.
+/// Runs every case of `plan`, writing its files under `folder`. On the root
+/// (and without a distributor) the result holds every case; elsewhere only
+/// the stages.
 [[nodiscard]] CampaignResult run_plan(const Plan& plan, const std::filesystem::path& folder, const RunOptions& options = {});
 
 }  // namespace railvib::campaign

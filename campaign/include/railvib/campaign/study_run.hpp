@@ -19,6 +19,9 @@ struct StudyRunOptions {
   RunOptions run{};                      ///< threads, free-field options, cache folder, progress
   bool plots = true;                     ///< run gnuplot for the figures (when it is installed)
   std::function<void(const std::string&)> warn{};  ///< non-fatal notes (gnuplot missing, a figure failed)
+  /// Continue an interrupted run of `out_dir` (OutputTree): the cases whose
+  /// completion marker matches are not run again.
+  bool resume = false;
 };
 
 struct StudyRunSummary {
@@ -26,12 +29,18 @@ struct StudyRunSummary {
   std::size_t runs = 0;
   std::vector<CampaignResult::Stage> stages;  ///< wall time of each stage, the report's included
   double total_s = 0;
-  std::filesystem::path report;  ///< out_dir/report.md
+  std::filesystem::path report;  ///< out_dir/report.md (empty on an MPI rank other than 0)
+  std::size_t failed = 0;        ///< runs that failed (summary.csv says why); the folder is written all the same
+  std::size_t resumed = 0;       ///< runs read back from an interrupted campaign
+  bool root = true;              ///< this process wrote the report (false: an MPI worker rank)
 };
 
 /// Runs the study `file` into `out_dir` (replaced only on success). Throws
-/// InputError at the campaign file's key for a bad file, NumericalError or
-/// PluginError from a run; nothing is written then.
+/// InputError at the campaign file's key for a bad file; nothing is written
+/// then. A run that fails (railvib::Error) is recorded in summary.csv and
+/// counted in `failed`; the others go on and the folder is written. With
+/// options.run.distributor (MPI), every rank calls it; rank 0 writes the
+/// statistics and the report.
 StudyRunSummary run_study(const std::filesystem::path& file, const std::filesystem::path& out_dir,
                           const StudyRunOptions& options = {});
 
