@@ -3,6 +3,7 @@
 set -euo pipefail
 packages=(
   build-essential cmake pkg-config
+  libopenmpi-dev openmpi-bin
   libeigen3-dev libfftw3-dev libsuitesparse-dev
   libboost-dev libboost-program-options-dev
   libtomlplusplus-dev catch2 gnuplot-nox

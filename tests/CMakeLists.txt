@@ -9,6 +9,8 @@ target_link_libraries(railvib_catch_main PUBLIC Catch2::Catch2)
 
 # Small plugins built only for the tests (broken ones included).
 add_subdirectory(plugins)
+# mpirun tests (their own CMakeLists: run through mpirun, skipped without MPI).
+add_subdirectory(mpi)
 
 file(GLOB RAILVIB_TEST_DIRS LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(dir IN LISTS RAILVIB_TEST_DIRS)
