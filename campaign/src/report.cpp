@@ -435,7 +435,7 @@ void write_summary(const fs::path& file, const Plan& p, const CampaignResult& r)
     std::vector<std::string> text{k.folder, p.configurations[k.configuration].name};
     for (std::size_t s = 0; s < p.sweeps.size(); ++s) {
       std::string v = p.sweeps[s].values[p.points[k.point][s]];
-      if (!v.empty() && v.front() == '"') v = v.substr(1, v.size() - 2);
+      if (v.size() >= 2 && (v.front() == '"' || v.front() == '\'')) v = v.substr(1, v.size() - 2);  // a TOML string
       text.push_back(v);
     }
     text.push_back(k.sample.smooth ? "smooth" : "irregular");

@@ -243,3 +243,29 @@ TEST_CASE("a speed sweep on a smooth rail: the quasi-static peak ground force ha
     CHECK(ppv[i] > ppv[i - 1]);
   }
 }
+
+TEST_CASE("a run that fails (an explicit integrator diverging on the stiff rail) is listed with its reason; the others go on") {
+  // RK4 at dt = 0.5 ms is far outside its stability limit (ω·dt < 2.8) for
+  // the rail's bending modes of one element per 0.6 m bay: it must diverge.
+  ScratchDir dir("study-fail");
+  const auto study = write_short_campaign(dir.path, "[sweep]\nsimulation.integrator = [\"newmark\", \"rk4\"]\n", 1);
+  const auto r = run_cli("study '" + study.string() + "' -o '" + (dir.path / "out").string() + "' --no-plot" + kShortOptions, dir);
+  INFO(r.err);
+  CHECK(r.exit_code == 3);
+  CHECK(r.err.find("4 of 8 runs failed") != std::string::npos);
+  const auto t = io::read_csv(dir.path / "out" / "summary.csv", {"case", "configuration", "simulation.integrator", "rail", "status", "error"});
+  INFO(slurp(dir.path / "out" / "summary.csv"));
+  REQUIRE(t.rows() == 8);
+  for (std::size_t i = 0; i < t.rows(); ++i) {
+    const bool rk4 = t.text[t.index("simulation.integrator")][i] == "rk4";
+    INFO(t.text[t.index("case")][i]);
+    CHECK(t.text[t.index("status")][i] == (rk4 ? "failed" : "ok"));
+    CHECK(t.text[t.index("error")][i].empty() != rk4);
+    CHECK(std::isfinite(t.column("central_peak_n")[i]) != rk4);
+  }
+  // The failed runs count in no statistic; the others' do.
+  const Stats stats(dir.path / "out" / "statistics.csv");
+  CHECK(stats.row("central_peak_n", "W", "irregular", 0)[4] == 1);
+  CHECK(fs::is_regular_file(dir.path / "out" / "report.md"));
+  CHECK(slurp(dir.path / "out" / "report.md").find("4 of 8 runs failed") != std::string::npos);
+}
