@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cstdint>
 #include <cstdlib>
+#include <cstdio>
 #include <cstring>
 #include <deque>
 #include <exception>
@@ -22,6 +23,7 @@ constexpr int kTagRequest = 1;  // worker → root: [u64 case or kNone][record]
 constexpr int kTagGrant = 2;    // root → worker: u64 case or kNone (stop)
 constexpr std::uint64_t kNone = ~std::uint64_t{0};
 constexpr auto kIdle = std::chrono::milliseconds(1);
+using Clock = std::chrono::steady_clock;
 
 void check(int rc, const char* what) {
   if (rc != MPI_SUCCESS) throw NumericalError(std::string("MPI: ") + what + " failed");
@@ -74,22 +76,35 @@ class MpiDistributor final : public CaseDistributor {
  private:
   // A worker: ask, run, send the record with the next request, until told to stop.
   void serve(const std::function<std::string(std::size_t)>& work) {
+    // RAILVIB_MPI_STATS: each worker prints its cases and its time in MPI
+    // (sending records, waiting for a grant) at the end (benchmarks/mpi_throughput.sh).
+    double in_mpi_s = 0, working_s = 0;
+    std::size_t cases = 0, bytes = 0;
     std::string message(sizeof kNone, '\0');
     std::memcpy(message.data(), &kNone, sizeof kNone);
     for (;;) {
+      const auto t0 = Clock::now();
       MPI_Request r;
       check(MPI_Isend(message.data(), static_cast<int>(message.size()), MPI_BYTE, 0, kTagRequest, MPI_COMM_WORLD, &r), "MPI_Isend");
       wait(r);
+      bytes += message.size();
       std::uint64_t next = kNone;
       check(MPI_Irecv(&next, 1, MPI_UINT64_T, 0, kTagGrant, MPI_COMM_WORLD, &r), "MPI_Irecv");
       wait(r);
-      if (next == kNone) return;
+      const auto t1 = Clock::now();
+      in_mpi_s += std::chrono::duration<double>(t1 - t0).count();
+      if (next == kNone) break;
       const std::string record = work(static_cast<std::size_t>(next));
+      working_s += std::chrono::duration<double>(Clock::now() - t1).count();
+      ++cases;
       if (record.size() > static_cast<std::size_t>(INT32_MAX) - sizeof next) throw NumericalError("MPI: a case record over 2 GB");
       message.resize(sizeof next);
       std::memcpy(message.data(), &next, sizeof next);
       message += record;
     }
+    if (std::getenv("RAILVIB_MPI_STATS"))
+      std::fprintf(stderr, "railvib mpi: rank %d: %zu cases, %.6f s computing, %.6f s in MPI (%.3f ms per case), %zu bytes sent\n", rank_,
+                   cases, working_s, in_mpi_s, cases ? 1e3 * in_mpi_s / static_cast<double>(cases + 1) : 0.0, bytes);
   }
 
   // The root: its main thread answers the workers; a second thread computes.
@@ -122,6 +137,8 @@ class MpiDistributor final : public CaseDistributor {
     });
     int stopped = 0;
     std::string buffer;
+    double serving_s = 0;  // receiving, granting, gathering the workers' records (RAILVIB_MPI_STATS)
+    std::size_t served = 0;
     while (stopped < size_ - 1 || computing || !local.empty()) {
       bool busy = false;
       int flag = 0;
@@ -129,6 +146,7 @@ class MpiDistributor final : public CaseDistributor {
       check(MPI_Iprobe(MPI_ANY_SOURCE, kTagRequest, MPI_COMM_WORLD, &flag, &status), "MPI_Iprobe");
       if (flag) {
         busy = true;
+        const auto t0 = Clock::now();
         int bytes = 0;
         MPI_Get_count(&status, MPI_BYTE, &bytes);
         buffer.resize(static_cast<std::size_t>(bytes));
@@ -139,7 +157,8 @@ class MpiDistributor final : public CaseDistributor {
         const std::uint64_t grant = take();
         check(MPI_Send(&grant, 1, MPI_UINT64_T, status.MPI_SOURCE, kTagGrant, MPI_COMM_WORLD), "MPI_Send");
         stopped += grant == kNone ? 1 : 0;
-        if (done != kNone) gather(static_cast<std::size_t>(done), buffer.substr(sizeof done));
+        if (done != kNone) gather(static_cast<std::size_t>(done), buffer.substr(sizeof done)), ++served;
+        serving_s += std::chrono::duration<double>(Clock::now() - t0).count();
       }
       for (;;) {
         std::pair<std::size_t, std::string> r;
@@ -155,6 +174,9 @@ class MpiDistributor final : public CaseDistributor {
       if (!busy) std::this_thread::sleep_for(kIdle);
     }
     compute.join();
+    if (std::getenv("RAILVIB_MPI_STATS"))
+      std::fprintf(stderr, "railvib mpi: rank 0: %zu records of other ranks, %.6f s serving them (%.3f ms per record)\n", served, serving_s,
+                   served ? 1e3 * serving_s / static_cast<double>(served) : 0.0);
     if (failure) std::rethrow_exception(failure);
   }
 
