@@ -25,6 +25,7 @@ py::dict run_study(const std::filesystem::path& path, const std::filesystem::pat
   py::dict d;
   d["configurations"] = s.configurations;
   d["runs"] = s.runs;
+  d["failed"] = s.failed;  // runs that failed: summary.csv gives each one's status and error
   d["stages"] = stages;
   d["total_s"] = s.total_s;
   d["report"] = s.report;
@@ -40,11 +41,12 @@ void bind_campaign(py::module_& m) {
         "The `railvib study` command (docs/study.md): every configuration of a campaign file (or one study) "
         "through receptance, simulation, free field and analysis, on `seeds` irregularity samples (0: the "
         "file's) plus a smooth rail, over any [sweep]; writes out_dir/<configuration>/, statistics.csv, "
-        "summary.csv, figures/ and report.md, and replaces out_dir only when everything succeeded. "
+        "summary.csv, figures/ and report.md, and replaces out_dir when it is done (a run that fails is "
+        "listed in summary.csv with its error and counted in `failed`; the others go on). "
         "`overrides`: 'dotted.key=value' for every configuration's study; `threads` <= 0: all cores (the "
         "results do not depend on it); `plots`: run gnuplot; `cache`: keep the soil transfer functions "
-        "between runs (RAILVIB_CACHE_DIR, else ~/.cache/railvib). Returns {configurations, runs, stages "
-        "[(name, s)], total_s, report}. GIL released.");
+        "between runs (RAILVIB_CACHE_DIR, else ~/.cache/railvib). Returns {configurations, runs, failed, "
+        "stages [(name, s)], total_s, report}. GIL released.");
 }
 
 }  // namespace railvib::python
