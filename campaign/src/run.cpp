@@ -209,6 +209,9 @@ void run_case(const Plan& plan, const Case& k, const fs::path& dir, FreeFieldMod
               const std::function<void(double)>& advance) {
   constexpr double kSimulationShare = 0.7;  // of a case's progress bar (the rest: free field)
   fs::create_directories(dir);
+  // A marker's temporary file left by a process killed while writing it.
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.path().filename().string().starts_with(std::string(kCaseMarker) + ".tmp-")) fs::remove(e.path());
   Study st = *k.study;
   (void)st.require_simulation();
   auto& sim = *st.simulation;

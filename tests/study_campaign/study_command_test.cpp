@@ -269,3 +269,37 @@ TEST_CASE("a run that fails (an explicit integrator diverging on the stiff rail)
   CHECK(fs::is_regular_file(dir.path / "out" / "report.md"));
   CHECK(slurp(dir.path / "out" / "report.md").find("4 of 8 runs failed") != std::string::npos);
 }
+
+TEST_CASE("--resume runs again exactly the runs without a complete marker, and gives the uninterrupted run's files") {
+  ScratchDir dir("study-resume");
+  const auto study = write_short_campaign(dir.path, "", 1);  // W, K × (seed 1, smooth): 4 runs
+  const std::string args = "study '" + study.string() + "' --no-plot" + std::string(kShortOptions);
+  REQUIRE(run_cli(args + " -o '" + (dir.path / "full").string() + "'", dir).exit_code == 0);
+  // An interrupted campaign: the staging folder with two runs incomplete,
+  // one of them with a half-written file and a marker's temporary file.
+  const fs::path staging = dir.path / ".out.railvib-partial";
+  fs::copy(dir.path / "full", staging, fs::copy_options::recursive);
+  fs::remove(staging / "K" / "smooth" / "case.done");
+  fs::remove(staging / "W" / "case.done");
+  write_text(staging / "W" / "ground_velocity.csv", "time_s,receiver_8m\n0,");
+  write_text(staging / "W" / "case.done.tmp-1", "railvib-case 1\n");
+  fs::remove(staging / "summary.csv");
+  const std::string loud = "study '" + study.string() + "' --no-plot --f-max 80 --impulse-duration 1 --no-cache";
+  const auto r = run_cli(loud + " --resume '" + (dir.path / "out").string() + "'", dir);
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  CHECK(r.out.find("(2 complete before, not run again)") != std::string::npos);
+  CHECK(!fs::exists(staging));
+  CHECK(!fs::exists(dir.path / "out" / "W" / "case.done.tmp-1"));
+  for (const char* f : {"summary.csv", "statistics.csv", "W/ground_velocity.csv", "W/ground_forces.csv", "K/smooth/metrics.csv",
+                        "K/ground_velocity.csv", "figures/fig14_force_spectra.csv", "figures/fig13a_load_distribution.csv"}) {
+    INFO(f);
+    CHECK(slurp(dir.path / "out" / f) == slurp(dir.path / "full" / f));
+  }
+  // A marker of other parameters (here another --f-max) does not count.
+  const auto again = run_cli("study '" + study.string() + "' --no-plot --f-max 70 --impulse-duration 1 --no-cache --resume '" +
+                                 (dir.path / "out").string() + "'",
+                             dir);
+  CHECK(again.exit_code == 0);
+  CHECK(again.out.find("complete before") == std::string::npos);
+}
