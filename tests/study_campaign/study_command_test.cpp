@@ -270,7 +270,7 @@ TEST_CASE("a run that fails (an explicit integrator diverging on the stiff rail)
   CHECK(slurp(dir.path / "out" / "report.md").find("4 of 8 runs failed") != std::string::npos);
 }
 
-TEST_CASE("--resume runs again exactly the runs without a complete marker, and gives the uninterrupted run's files") {
+TEST_CASE("a resumed campaign (--resume) runs again exactly the runs without a complete marker, and gives the uninterrupted run's files") {
   ScratchDir dir("study-resume");
   const auto study = write_short_campaign(dir.path, "", 1);  // W, K × (seed 1, smooth): 4 runs
   const std::string args = "study '" + study.string() + "' --no-plot" + std::string(kShortOptions);
