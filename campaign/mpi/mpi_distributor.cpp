@@ -1,7 +1,9 @@
 // The cases of a campaign over MPI ranks (campaign/mpi.hpp, docs/mpi.md).
 #include <mpi.h>
 
+#include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <chrono>
 #include <cstdint>
 #include <cstdlib>
@@ -29,7 +31,8 @@ void check(int rc, const char* what) {
   if (rc != MPI_SUCCESS) throw NumericalError(std::string("MPI: ") + what + " failed");
 }
 
-// Waits for a request without spinning a core (OpenMPI's blocking calls busy-poll).
+// Waits for a request without spinning a core (OpenMPI's blocking calls
+// busy-poll): for the barriers, where a rank may wait for a whole case.
 void wait(MPI_Request& r) {
   for (int done = 0;;) {
     check(MPI_Test(&r, &done, MPI_STATUS_IGNORE), "MPI_Test");
@@ -84,13 +87,12 @@ class MpiDistributor final : public CaseDistributor {
     std::memcpy(message.data(), &kNone, sizeof kNone);
     for (;;) {
       const auto t0 = Clock::now();
-      MPI_Request r;
-      check(MPI_Isend(message.data(), static_cast<int>(message.size()), MPI_BYTE, 0, kTagRequest, MPI_COMM_WORLD, &r), "MPI_Isend");
-      wait(r);
+      // Blocking calls: rank 0 answers within its polling interval, so a
+      // worker busy-waits at most about a millisecond per case.
+      check(MPI_Send(message.data(), static_cast<int>(message.size()), MPI_BYTE, 0, kTagRequest, MPI_COMM_WORLD), "MPI_Send");
       bytes += message.size();
       std::uint64_t next = kNone;
-      check(MPI_Irecv(&next, 1, MPI_UINT64_T, 0, kTagGrant, MPI_COMM_WORLD, &r), "MPI_Irecv");
-      wait(r);
+      check(MPI_Recv(&next, 1, MPI_UINT64_T, 0, kTagGrant, MPI_COMM_WORLD, MPI_STATUS_IGNORE), "MPI_Recv");
       const auto t1 = Clock::now();
       in_mpi_s += std::chrono::duration<double>(t1 - t0).count();
       if (next == kNone) break;
@@ -137,7 +139,7 @@ class MpiDistributor final : public CaseDistributor {
     });
     int stopped = 0;
     std::string buffer;
-    double serving_s = 0;  // receiving, granting, gathering the workers' records (RAILVIB_MPI_STATS)
+    double serving_s = 0, fastest_s = HUGE_VAL;  // receiving, granting, gathering the workers' records (RAILVIB_MPI_STATS)
     std::size_t served = 0;
     while (stopped < size_ - 1 || computing || !local.empty()) {
       bool busy = false;
@@ -158,7 +160,9 @@ class MpiDistributor final : public CaseDistributor {
         check(MPI_Send(&grant, 1, MPI_UINT64_T, status.MPI_SOURCE, kTagGrant, MPI_COMM_WORLD), "MPI_Send");
         stopped += grant == kNone ? 1 : 0;
         if (done != kNone) gather(static_cast<std::size_t>(done), buffer.substr(sizeof done)), ++served;
-        serving_s += std::chrono::duration<double>(Clock::now() - t0).count();
+        const double took = std::chrono::duration<double>(Clock::now() - t0).count();
+        serving_s += took;
+        if (done != kNone) fastest_s = std::min(fastest_s, took);
       }
       for (;;) {
         std::pair<std::size_t, std::string> r;
@@ -175,8 +179,8 @@ class MpiDistributor final : public CaseDistributor {
     }
     compute.join();
     if (std::getenv("RAILVIB_MPI_STATS"))
-      std::fprintf(stderr, "railvib mpi: rank 0: %zu records of other ranks, %.6f s serving them (%.3f ms per record)\n", served, serving_s,
-                   served ? 1e3 * serving_s / static_cast<double>(served) : 0.0);
+      std::fprintf(stderr, "railvib mpi: rank 0: %zu records of other ranks, %.6f s serving them (%.3f ms per record, fastest %.3f ms)\n",
+                   served, serving_s, served ? 1e3 * serving_s / static_cast<double>(served) : 0.0, served ? 1e3 * fastest_s : 0.0);
     if (failure) std::rethrow_exception(failure);
   }
 

@@ -11,7 +11,9 @@
 // rank 0's second thread computes cases from the same list, without MPI.
 // So rank 0 computes too, a worker waits one round trip per case, and the
 // root holds one record per case (the time series only of the cases the
-// report draws). Waiting ranks sleep in MPI_Test loops rather than spin.
+// report draws). A worker's request and grant are blocking calls (rank 0
+// answers within its ~1 ms polling interval); the barriers, where a rank may
+// wait for a whole case, sleep in MPI_Test loops rather than spin a core.
 #include <memory>
 
 #include <railvib/campaign/run.hpp>
