@@ -53,10 +53,15 @@ class ProgressBar {
     }
     draw(now, false);
   }
-  ~ProgressBar() {
+  ~ProgressBar() { done(); }
+  /// Ends the last stage's line (before the summary on stdout).
+  void done() {
+    std::lock_guard lock(m_);
     if (stage_.empty()) return;
     erase_cases();
+    draw(Clock::now(), true);
     std::fputs("\n", stderr);
+    cases_.clear(), stage_.clear();
   }
 
  private:
@@ -72,7 +77,7 @@ class ProgressBar {
     char eta[32] = "";
     if (fraction > 0.02 && fraction < 1) std::snprintf(eta, sizeof eta, ", ETA %.0f s", elapsed * (1 - fraction) / fraction);
     char out[256];
-    std::snprintf(out, sizeof out, "%-14.14s [%s] %3.0f%%  %.1f s%s", name.c_str(), bar.c_str(), 100 * fraction, elapsed, eta);
+    std::snprintf(out, sizeof out, "%-24.40s [%s] %3.0f%%  %.1f s%s", name.c_str(), bar.c_str(), 100 * fraction, elapsed, eta);
     return out;
   }
   // Leaves the cursor at the start of the stage line, the case lines cleared.
@@ -169,6 +174,7 @@ int run_study(int argc, char** argv) {
     if (root || !dynamic_cast<const InputError*>(&e)) std::cerr << "railvib study: error: " << e.what() << std::endl;
     campaign::mpi::abort(dynamic_cast<const InputError*>(&e) ? 1 : 2);
   }
+  bar.done();
   if (!summary.root) return 0;
   if (!quiet) {
     std::cout << "study: " << summary.configurations << " configuration(s), " << summary.runs << " runs";
