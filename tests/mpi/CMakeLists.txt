@@ -9,9 +9,13 @@ if(NOT MPIEXEC_EXECUTABLE)
 endif()
 target_compile_definitions(railvib_tests_mpi PRIVATE RAILVIB_SOURCE_DIR="${PROJECT_SOURCE_DIR}" RAILVIB_CLI="$<TARGET_FILE:railvib>" RAILVIB_MPIEXEC="${MPIEXEC_EXECUTABLE}")
 add_dependencies(railvib_tests_mpi railvib railvib_builtin_plugins)
-# OpenMPI under AddressSanitizer: its own allocations at exit are not ours.
+# In the sanitizer build these tests run without LeakSanitizer: OpenMPI 4.1
+# leaves ~116 kB in ~3 300 allocations at MPI_Finalize (an empty MPI program
+# shows them), made by MCA components it has dlclose'd by then, so no
+# suppression can name them. AddressSanitizer's memory checks and UBSan stay
+# on; railvib's campaign code is leak-checked by the serial study tests.
 set(RAILVIB_MPI_TEST_ENV OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
-    "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0")
+    "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
 foreach(tag bits resume)
   add_test(NAME "mpi: ${tag}" COMMAND railvib_tests_mpi "[${tag}]")
   set_tests_properties("mpi: ${tag}" PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120 ENVIRONMENT "${RAILVIB_MPI_TEST_ENV}")
