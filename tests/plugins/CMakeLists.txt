@@ -6,5 +6,15 @@ railvib_add_plugin(test_plugin_unnamed NAME not-a-plugin SOURCES not_a_plugin.cp
 railvib_add_plugin(test_plugin_mislabelled NAME mislabelled SOURCES mislabelled.cpp NO_INSTALL)
 railvib_add_plugin(test_plugin_misnamed NAME misnamed SOURCES misnamed.cpp NO_INSTALL)
 railvib_add_plugin(test_plugin_null_object NAME null-object SOURCES null_object.cpp NO_INSTALL)
-add_custom_target(railvib_test_plugins DEPENDS test_plugin_wrong_abi test_plugin_throws
-  test_plugin_unnamed test_plugin_mislabelled test_plugin_misnamed test_plugin_null_object)
+railvib_add_plugin(test_plugin_nan_integrator NAME nan-integrator SOURCES nan_integrator.cpp NO_INSTALL)
+set(RAILVIB_TEST_PLUGINS test_plugin_wrong_abi test_plugin_throws test_plugin_unnamed test_plugin_mislabelled
+  test_plugin_misnamed test_plugin_null_object test_plugin_nan_integrator)
+# One source, one breach each (broken_foundation.cpp).
+set(breach 0)
+foreach(name IN ITEMS asymmetric nan-triplet out-of-range bad-dof)
+  math(EXPR breach "${breach} + 1")
+  railvib_add_plugin(test_plugin_${name} NAME ${name} SOURCES broken_foundation.cpp NO_INSTALL)
+  target_compile_definitions(test_plugin_${name} PRIVATE BREACH=${breach} NAME_STRING="${name}")
+  list(APPEND RAILVIB_TEST_PLUGINS test_plugin_${name})
+endforeach()
+add_custom_target(railvib_test_plugins DEPENDS ${RAILVIB_TEST_PLUGINS})

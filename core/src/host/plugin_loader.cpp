@@ -9,6 +9,8 @@
 
 #include <railvib/core/keys.hpp>
 
+#include "checked_plugins.hpp"
+
 namespace railvib {
 namespace fs = std::filesystem;
 
@@ -114,7 +116,7 @@ std::vector<PluginInfo> PluginLoader::list(std::vector<std::string>* problems) c
 }
 
 std::shared_ptr<void> PluginLoader::make(plugin::Kind kind, const std::string& name, const Parameters& parameters,
-                                         const PluginContext& context) const {
+                                         const PluginContext& context, std::string& who) const {
   const char* kind_str = plugin::kind_name(static_cast<int>(kind));
   std::vector<std::string> tried;
   for (const auto& dir : path_) {
@@ -158,6 +160,7 @@ std::shared_ptr<void> PluginLoader::make(plugin::Kind kind, const std::string& n
     auto handle = lib.handle;
     std::shared_ptr<void> owned(object, [destroy, handle](void* o) { destroy(o); });
     parameters.require_all_used();
+    who = std::string(kind_str) + " plugin '" + name + "' (" + file.string() + ")";
     return owned;
   }
   std::ostringstream msg;
@@ -174,14 +177,16 @@ std::shared_ptr<void> PluginLoader::make(plugin::Kind kind, const std::string& n
 
 std::shared_ptr<Foundation> PluginLoader::make_foundation(const std::string& name, const Parameters& parameters,
                                                          const PluginContext& context) const {
-  auto obj = make(plugin::Kind::foundation, name, parameters, context);
+  std::string who;
+  auto obj = make(plugin::Kind::foundation, name, parameters, context, who);
   // The object was made as a Foundation* (see RAILVIB_DEFINE_PLUGIN_).
-  return std::shared_ptr<Foundation>(obj, static_cast<Foundation*>(obj.get()));
+  return host::checked(std::shared_ptr<Foundation>(obj, static_cast<Foundation*>(obj.get())), std::move(who));
 }
 
 std::shared_ptr<Integrator> PluginLoader::make_integrator(const std::string& name, const Parameters& parameters) const {
-  auto obj = make(plugin::Kind::integrator, name, parameters, PluginContext{});
-  return std::shared_ptr<Integrator>(obj, static_cast<Integrator*>(obj.get()));
+  std::string who;
+  auto obj = make(plugin::Kind::integrator, name, parameters, PluginContext{}, who);
+  return host::checked(std::shared_ptr<Integrator>(obj, static_cast<Integrator*>(obj.get())), std::move(who));
 }
 
 PluginContext foundation_context(const track::TrackConfig& track, const std::vector<soil::Layer>& soil_layers) {

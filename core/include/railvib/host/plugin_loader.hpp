@@ -9,6 +9,11 @@
 // The first file found wins. The loader checks the ABI version, the kind and
 // the name in the descriptor; every object it makes keeps its library loaded.
 // Failures throw PluginError with every path tried and the names available.
+// Every object returned is wrapped in the host's contract checks
+// (src/host/checked_plugins.hpp, docs/plugins.md): a foundation's triplets
+// in range, finite and symmetric, site.dof range-checked, an integrator's
+// state finite after each step; a breach throws PluginError naming the
+// plugin's name and path.
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -57,7 +62,7 @@ class PluginLoader {
 
  private:
   [[nodiscard]] std::shared_ptr<void> make(plugin::Kind kind, const std::string& name, const Parameters& parameters,
-                                           const PluginContext& context) const;
+                                           const PluginContext& context, std::string& who) const;
   std::vector<std::filesystem::path> path_;
 };
 
