@@ -164,7 +164,9 @@ int solve_static_equilibrium(CoupledSystem& system, double t, Eigen::VectorXd& q
     r = r_trial;
     if (r.lpNorm<Eigen::Infinity>() <= 1e-9 * scale && (lambda * step).lpNorm<Eigen::Infinity>() <= 1e-13) return it;
   }
-  throw NumericalError("static equilibrium of vehicle and track did not converge in 60 Newton iterations");
+  throw NumericalError(
+      "static equilibrium of vehicle and track did not converge in 60 Newton iterations (check the stiffness "
+      "values: a contact or suspension far softer or stiffer than the rest, or a wheel load the track cannot carry)");
 }
 
 StaticStart start_at_static_equilibrium(const Problem& problem, CoupledSystem& system) {
@@ -214,10 +216,11 @@ RunSummary simulate(const Problem& problem, Integrator& integrator, const Option
       cf[w] = system.contact_force(static_cast<int>(w), state.t, state.q);
       wx[w] = system.wheel_x(static_cast<int>(w), state.t);
     }
-    for (double v : gf)
-      if (!std::isfinite(v)) {
+    for (std::size_t sl = 0; sl < gf.size(); ++sl)
+      if (!std::isfinite(gf[sl])) {
         std::ostringstream m;
-        m << "non-finite ground force at t = " << state.t << " s";
+        m << "non-finite ground force under sleeper " << sl << " at t = " << state.t
+          << " s (reduce dt, and check the track and foundation stiffness values)";
         throw NumericalError(m.str());
       }
     observer.sample(Sample{k, state.t, gf, cf, wx, &state});

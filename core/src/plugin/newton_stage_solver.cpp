@@ -47,7 +47,10 @@ class NewtonStageSolver final : public StageSolver {
         ++iterations_;
         if (!r_.allFinite()) {
           std::ostringstream m;
-          m << "non-finite residual at t = " << s.t << " s (the model produced NaN or Inf)";
+          Eigen::Index bad = 0;
+          while (bad + 1 < r_.size() && std::isfinite(r_[bad])) ++bad;
+          m << "non-finite residual at t = " << s.t << " s at " << system_.dof_name(static_cast<int>(bad))
+            << " (the model produced NaN or Inf: reduce dt, and check the stiffness and mass values)";
           why = m.str();
           return false;
         }

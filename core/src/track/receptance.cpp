@@ -104,7 +104,9 @@ struct Solver {
              Eigen::Index row) {
     ds.set(2.0 * std::numbers::pi * f_hz, t, z);
     if (!lu.factorize(ds.A)) {
-      throw NumericalError("receptance: the dynamic stiffness is singular at " + std::to_string(f_hz) + " Hz");
+      throw NumericalError("receptance: the dynamic stiffness is singular at " + std::to_string(f_hz) +
+                           " Hz (a resonance without damping, or a DOF without stiffness: check the stiffness and "
+                           "damping values)");
     }
     u.setZero();
     u[force_dof] = 1.0;
