@@ -54,11 +54,7 @@ int run_freefield(int argc, char** argv) {
   const auto& tc = study.require_track();
   const auto& sc = study.require_soil();
   if (sc.receivers_m.empty()) throw InputError(sc.where, "soil.receivers", "missing: this command needs receiver distances");
-  soil::Footprint fp{tc.sleeper_length_m, tc.sleeper_width_m};
-  if (!(fp.length_m > 0 && fp.width_m > 0)) {
-    std::cerr << "railvib freefield: note: no [track.sleeper] length/width: point loads at the sleeper centres\n";
-    fp = {};
-  }
+  const soil::Footprint fp = study.free_field_footprint();
 
   soil::GroundForces forces;
   if (synthetic) {

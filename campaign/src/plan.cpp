@@ -179,6 +179,7 @@ Plan read_plan(const fs::path& file, const std::vector<std::string>& overrides, 
       Study base;
       try {
         base = load_study(c.file, set);
+        if (base.soil && !base.soil->receivers_m.empty()) (void)base.free_field_footprint();  // refuse before running
       } catch (const InputError& e) {
         // The campaign key that brought the bad value in, the study's own words after it.
         const std::string& key = e.where().file;

@@ -216,8 +216,7 @@ CampaignResult run_plan(const Plan& plan, const fs::path& folder, const RunOptio
       const Study& st = *plan.cases[i].study;
       if (!st.soil || st.soil->receivers_m.empty()) continue;
       const auto& tc = st.require_track();
-      soil::Footprint fp{tc.sleeper_length_m, tc.sleeper_width_m};
-      if (!(fp.length_m > 0 && fp.width_m > 0)) fp = {};
+      const soil::Footprint fp = st.free_field_footprint();  // checked when planned
       propagation::Site site{st.soil->layers, fp, tc.spacing_m, tc.sleepers / 2, st.soil->receivers_m};
       const std::string key = site_key(site, forces[i].sleeper.size(), forces[i].time_s.size(), forces[i].dt_s());
       auto& m = models[key];

@@ -128,8 +128,7 @@ FreeFieldResult free_field(const PyStudy& py_study, const SimulationResult& run,
     const auto& tc = study->require_track();
     const auto& sc = study->require_soil();
     if (sc.receivers_m.empty()) throw InputError(sc.where, "soil.receivers", "missing: the free field needs receiver distances");
-    soil::Footprint fp{tc.sleeper_length_m, tc.sleeper_width_m};
-    if (!(fp.length_m > 0 && fp.width_m > 0)) fp = {};  // point loads at the sleeper centres, as `railvib freefield`
+    const soil::Footprint fp = study->free_field_footprint();
     const propagation::Site site{sc.layers, fp, tc.spacing_m, tc.sleepers / 2, sc.receivers_m};
     return Out{propagation::free_field_velocity(ground_forces(run), site, options), sc.receivers_m};
   });

@@ -27,7 +27,7 @@ namespace {
 
 // Point loads (no footprint) on a damped homogeneous half-space; 21
 // sleepers, receivers abreast of the central one (10, at x = 6 m).
-const std::string kStudy = "format = 1\n" + railvib::testing::table3_track_toml(21) + R"([soil]
+const std::string kStudy = "format = 1\n" + railvib::testing::table3_track_toml(21, "", false, true) + R"([soil]
 layers = [ { E = 100e6, nu = 0.3, rho = 1800, damping = 0.025 } ]
 receivers = [3.0, 10.0]
 )";

@@ -31,9 +31,9 @@ inline std::string short_train_toml(const std::string& model) {
   return t;
 }
 
-/// A study file: the coarse track, `foundation` ("[foundation]…"), the short train.
+/// A study file: the coarse track (footprint = "point": cheap soil transfer functions), `foundation` ("[foundation]…"), the short train.
 inline std::string short_study_toml(const std::string& foundation, const std::string& model = "A") {
-  return "format = 1\ntitle = \"short\"\n" + table3_track_toml(60, "elements_per_bay = 1\ntransition_sleepers = 5\n") + foundation +
+  return "format = 1\ntitle = \"short\"\n" + table3_track_toml(60, "elements_per_bay = 1\ntransition_sleepers = 5\n", false, true) + foundation +
          short_train_toml(model) +
          "[irregularity]\nkind = \"fra\"\nfra_class = 6\nseed = 1\nwavelength_min = 1.0\nwavelength_max = 30.0\ncomponents = 256\n"
          "[simulation]\nintegrator = \"newmark\"\ndt = 5e-4\noutput_dt = 1e-3\n"

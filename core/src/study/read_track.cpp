@@ -26,6 +26,7 @@ const detail::FieldKeys kTrackKeys{
      {"sleeper_mass_kg", "sleeper.mass"},
      {"sleeper_length_m", "sleeper.length"},
      {"sleeper_width_m", "sleeper.width"},
+     {"point_footprint", "sleeper.footprint"},
      {"ballast.k_n_m", "ballast.k"},
      {"ballast.c_ns_m", "ballast.c"}}};
 
@@ -35,7 +36,7 @@ const KeySchema& track_keys() {
   static const KeySchema k{{{"", {"sleepers", "spacing", "elements_per_bay", "transition_sleepers", "rail", "railpad", "sleeper", "ballast"}},
                             {"rail", {"E", "I", "rho", "A"}},
                             {"railpad", {"k", "c"}},
-                            {"sleeper", {"mass", "length", "width"}},
+                            {"sleeper", {"mass", "length", "width", "footprint"}},
                             {"ballast", {"k", "c"}}}};
   return k;
 }
@@ -65,6 +66,18 @@ track::TrackConfig read_track(const Table& t) {
   // 0 stands for "not given" in the struct; a footprint written in the file must be real.
   c.sleeper_length_m = sl.positive_or("length", 0);
   c.sleeper_width_m = sl.positive_or("width", 0);
+  // The free field needs the footprint on the soil; point loads only when
+  // asked for (docs/study-file.md, "No silent fallback").
+  if (sl.has("footprint")) {
+    const std::string fp = sl.string("footprint");
+    if (fp == "point") {
+      if (sl.has("length") || sl.has("width"))
+        sl.fail("footprint", "\"point\" contradicts the length/width given: keep one or the other");
+      c.point_footprint = true;
+    } else if (fp != "rectangle") {
+      sl.fail("footprint", "must be \"rectangle\" (length × width, the default) or \"point\" (got \"" + fp + "\")");
+    }
+  }
   sl.finish();
 
   const auto b = t.table("ballast");

@@ -111,6 +111,17 @@ const vehicle::VehicleConfig& Study::require_vehicle() const { return required(v
 const soil::SoilConfig& Study::require_soil() const { return required(soil, *this, "soil"); }
 const SimulationConfig& Study::require_simulation() const { return required(simulation, *this, "simulation"); }
 
+soil::Footprint Study::free_field_footprint() const {
+  const track::TrackConfig& t = require_track();
+  if (t.point_footprint) return {};
+  if (t.sleeper_length_m > 0 && t.sleeper_width_m > 0) return {t.sleeper_length_m, t.sleeper_width_m};
+  const std::string missing = t.sleeper_length_m > 0 ? "width" : t.sleeper_width_m > 0 ? "length" : "length and width";
+  throw InputError(document->root().locate("track.sleeper"), "track.sleeper",
+                   "the free field needs the sleeper footprint on the soil: " + missing +
+                       " missing (m). Give them, or footprint = \"point\" for point loads at the sleeper centres, "
+                       "which raise PPV by ~50 % at 9-15 m on the Thalys example (docs/study-file.md)");
+}
+
 PluginContext Study::plugin_context() const {
   PluginContext c;
   if (track) c = foundation_context(*track);

@@ -22,6 +22,8 @@ void TrackConfig::validate() const {
   checks::positive("TrackConfig.sleeper_mass_kg", sleeper_mass_kg);
   checks::non_negative("TrackConfig.sleeper_length_m", sleeper_length_m);
   checks::non_negative("TrackConfig.sleeper_width_m", sleeper_width_m);
+  if (point_footprint && (sleeper_length_m > 0 || sleeper_width_m > 0))
+    throw InputError("TrackConfig.point_footprint", "a point footprint has no length or width");
   if (sleeper_width_m > spacing_m) throw InputError("TrackConfig.sleeper_width_m", "wider than the sleeper spacing");
   checks::positive("TrackConfig.ballast.k_n_m", ballast.k_n_m);
   checks::non_negative("TrackConfig.ballast.c_ns_m", ballast.c_ns_m);

@@ -14,6 +14,7 @@
 
 #include <railvib/host/plugin_loader.hpp>
 #include <railvib/irregularity/irregularity_config.hpp>
+#include <railvib/soil/footprint.hpp>
 #include <railvib/soil/soil_config.hpp>
 #include <railvib/study/document.hpp>
 #include <railvib/study/simulation_config.hpp>
@@ -64,6 +65,11 @@ struct Study {
   [[nodiscard]] const vehicle::VehicleConfig& require_vehicle() const;
   [[nodiscard]] const soil::SoilConfig& require_soil() const;
   [[nodiscard]] const SimulationConfig& require_simulation() const;
+  /// The sleeper footprint the free field loads the soil with: length × width
+  /// of [track.sleeper], or a point when the file says footprint = "point".
+  /// Neither: InputError at [track.sleeper] (no silent fallback: point loads
+  /// raise PPV by ~50 % at 9–15 m on the Thalys example, docs/study-file.md).
+  [[nodiscard]] soil::Footprint free_field_footprint() const;
   /// Makes the [foundation] plugin with the plugin context (a new object each
   /// call); InputError when the study has no [foundation].
   [[nodiscard]] std::shared_ptr<const Foundation> require_foundation() const;

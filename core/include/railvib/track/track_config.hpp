@@ -28,6 +28,9 @@ struct TrackConfig {
   double sleeper_mass_kg = 150;
   double sleeper_length_m = 0;    ///< across the track; 0 = not given
   double sleeper_width_m = 0;     ///< along the track; 0 = not given
+  /// [track.sleeper] footprint = "point": the user chose point loads at the
+  /// sleeper centres for the free field (no length/width then).
+  bool point_footprint = false;
   KelvinElement ballast{47e6, 72e3};  ///< per sleeper
   /// Sleepers at each end over which the support stiffens smoothly towards
   /// the rigid track beyond (see docs/track-model.md).
