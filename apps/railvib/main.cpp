@@ -4,6 +4,7 @@
 #include <string>
 
 #include <railvib/core/error.hpp>
+#include <railvib/host/plugin_loader.hpp>
 #include <railvib/version.hpp>
 
 #include "cli.hpp"
@@ -41,14 +42,25 @@ void print_help() {
   for (const auto& c : kCommands) {
     std::cout << "  " << c.name << std::string(12 - std::strlen(c.name), ' ') << c.summary << "\n";
   }
-  std::cout << "\noptions:\n  -h, --help     this help\n  --version      print the version\n\n"
+  std::cout << "\noptions:\n  -h, --help     this help\n  --version      print the version\n"
+               "  --allow-study-plugins  load plugins from a study's plugin_path (also\n"
+               "                 RAILVIB_ALLOW_STUDY_PLUGINS=1); any command, anywhere on the line\n\n"
                "Plugins are searched in RAILVIB_PLUGIN_PATH (':'-separated), then the study's\n"
-               "plugin_path, then the built-in plugin folder.\n";
+               "plugin_path (only when allowed: a study file must not run code by surprise),\n"
+               "then the built-in plugin folder.\n";
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
+  // A global option, accepted anywhere: removed before the command parses.
+  int kept = 1;
+  for (int i = 1; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--allow-study-plugins") == 0) railvib::set_study_plugins_allowed(true);
+    else argv[kept++] = argv[i];
+  }
+  argc = kept;
+  argv[argc] = nullptr;
   if (argc < 2) {
     print_help();
     return 2;

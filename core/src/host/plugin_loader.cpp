@@ -3,6 +3,7 @@
 #include <dlfcn.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cstdlib>
 #include <set>
 #include <sstream>
@@ -75,7 +76,28 @@ fs::path PluginLoader::builtin_dir() {
 
 std::string PluginLoader::file_name(const std::string& name) { return kPrefix + name + kSuffix; }
 
-PluginLoader::PluginLoader(std::vector<fs::path> study_paths) {
+namespace {
+std::atomic<bool> g_study_plugins{false};  // allowed in code (the CLI flag)
+
+std::string refusal(const fs::path& file) {
+  return "'" + file.string() +
+         "' would be loaded from the study's plugin_path: a study file must not run code by surprise. If you trust "
+         "this library, allow study plugins with `railvib --allow-study-plugins ...` or RAILVIB_ALLOW_STUDY_PLUGINS=1 "
+         "(Python: railvib.run_study(..., allow_study_plugins=True)), or put its folder in RAILVIB_PLUGIN_PATH";
+}
+}  // namespace
+
+bool study_plugins_allowed() {
+  if (g_study_plugins.load()) return true;
+  const char* env = std::getenv("RAILVIB_ALLOW_STUDY_PLUGINS");
+  return env != nullptr && std::string(env) == "1";
+}
+
+void set_study_plugins_allowed(bool allowed) { g_study_plugins.store(allowed); }
+
+bool PluginLoader::gated(std::size_t i) const { return gate_study_paths_ && i >= study_begin_ && i < study_end_; }
+
+PluginLoader::PluginLoader(std::vector<fs::path> study_paths, bool gate_study_paths) : gate_study_paths_(gate_study_paths) {
   if (const char* env = std::getenv("RAILVIB_PLUGIN_PATH")) {
     std::stringstream ss(env);
     std::string item;
@@ -83,14 +105,17 @@ PluginLoader::PluginLoader(std::vector<fs::path> study_paths) {
       if (!item.empty()) path_.emplace_back(item);
     }
   }
+  study_begin_ = path_.size();
   for (auto& p : study_paths) path_.push_back(std::move(p));
+  study_end_ = path_.size();
   if (auto b = builtin_dir(); !b.empty()) path_.push_back(b);
 }
 
 std::vector<PluginInfo> PluginLoader::list(std::vector<std::string>* problems) const {
   std::vector<PluginInfo> out;
   std::set<std::string> seen;
-  for (const auto& dir : path_) {
+  for (std::size_t di = 0; di < path_.size(); ++di) {
+    const fs::path& dir = path_[di];
     std::error_code ec;
     if (!fs::is_directory(dir, ec)) continue;
     std::vector<fs::path> files;
@@ -101,6 +126,11 @@ std::vector<PluginInfo> PluginLoader::list(std::vector<std::string>* problems) c
     for (const auto& f : files) {
       const std::string name = name_from_file(f);
       if (seen.count(name)) continue;
+      if (gated(di)) {  // never dlopen it: its constructors would run
+        seen.insert(name);
+        if (problems) problems->push_back("not loaded: " + refusal(f));
+        continue;
+      }
       try {
         Library lib = open_library(f);
         seen.insert(name);
@@ -119,11 +149,12 @@ std::shared_ptr<void> PluginLoader::make(plugin::Kind kind, const std::string& n
                                          const PluginContext& context, std::string& who) const {
   const char* kind_str = plugin::kind_name(static_cast<int>(kind));
   std::vector<std::string> tried;
-  for (const auto& dir : path_) {
-    const fs::path file = dir / file_name(name);
+  for (std::size_t di = 0; di < path_.size(); ++di) {
+    const fs::path file = path_[di] / file_name(name);
     tried.push_back(file.string());
     std::error_code ec;
     if (!fs::exists(file, ec)) continue;
+    if (gated(di)) throw PluginError(std::string(kind_str) + " plugin '" + name + "': " + refusal(file));
     Library lib = open_library(file);
     const auto* d = lib.descriptor;
     if (d->kind != static_cast<int>(kind)) {

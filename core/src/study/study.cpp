@@ -129,6 +129,8 @@ PluginContext Study::plugin_context() const {
   return c;
 }
 
+PluginLoader Study::plugin_loader() const { return PluginLoader(plugin_path, !study_plugins_allowed()); }
+
 std::shared_ptr<const Foundation> Study::require_foundation() const {
   const FoundationSpec& f = required(foundation, *this, "foundation");
   return plugin_loader().make_foundation(f.model, f.parameters, plugin_context());

@@ -35,10 +35,25 @@ struct PluginInfo {
   std::filesystem::path path;
 };
 
+/// A study file must not run code by surprise (docs/plugins.md): libraries
+/// found in a study's plugin_path load only when the user allows it, with
+/// `railvib --allow-study-plugins` or RAILVIB_ALLOW_STUDY_PLUGINS=1.
+/// Either opt-in allows: set_study_plugins_allowed(true) in code (process-
+/// wide), or the environment variable equal to "1".
+[[nodiscard]] bool study_plugins_allowed();
+void set_study_plugins_allowed(bool allowed);
+
 class PluginLoader {
  public:
-  /// `study_paths`: the study's plugin_path, already resolved.
-  explicit PluginLoader(std::vector<std::filesystem::path> study_paths = {});
+  /// `study_paths`: the study's plugin_path, already resolved. With
+  /// `gate_study_paths` (what Study::plugin_loader() passes unless study
+  /// plugins are allowed) a plugin found there is refused with PluginError,
+  /// naming the library and how to allow it; list() then reports such files
+  /// without loading them. Paths given in code are the caller's choice: no gate.
+  explicit PluginLoader(std::vector<std::filesystem::path> study_paths = {}, bool gate_study_paths = false);
+
+  /// True when `dir` (an entry of search_path()) is a gated study folder.
+  [[nodiscard]] bool gated(std::size_t search_path_index) const;
 
   [[nodiscard]] const std::vector<std::filesystem::path>& search_path() const noexcept { return path_; }
 
@@ -64,6 +79,8 @@ class PluginLoader {
   [[nodiscard]] std::shared_ptr<void> make(plugin::Kind kind, const std::string& name, const Parameters& parameters,
                                            const PluginContext& context, std::string& who) const;
   std::vector<std::filesystem::path> path_;
+  std::size_t study_begin_ = 0, study_end_ = 0;  ///< the study's entries in path_
+  bool gate_study_paths_ = false;
 };
 
 /// The context of a foundation under `track` on the soil `soil_layers`

@@ -54,7 +54,9 @@ struct Study {
   std::optional<SimulationConfig> simulation;  ///< [simulation]
 
   [[nodiscard]] const std::filesystem::path& file() const { return document->file(); }
-  [[nodiscard]] PluginLoader plugin_loader() const { return PluginLoader(plugin_path); }
+  /// The plugin host with this study's plugin_path, gated unless study
+  /// plugins are allowed (study_plugins_allowed(), docs/plugins.md).
+  [[nodiscard]] PluginLoader plugin_loader() const;
   /// What a foundation plugin is told of the site: the [soil] layers and the
   /// [track] geometry, where the study has them.
   [[nodiscard]] PluginContext plugin_context() const;
