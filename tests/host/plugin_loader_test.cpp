@@ -60,6 +60,18 @@ TEST_CASE("A plugin built for another ABI is refused", "[plugins]") {
   CHECK_THAT(error_of("wrong-abi"), Contains("rebuild the plugin"));
 }
 
+TEST_CASE("A plugin built with another Eigen and alignment is refused, saying what differs", "[plugins]") {
+  // other_build.cpp claims another Eigen major version, EIGEN_MAX_ALIGN_BYTES
+  // 0 and EIGEN_DONT_ALIGN: Eigen objects would not have the same layout.
+  PluginPathEnv env(RAILVIB_TEST_PLUGIN_DIR);
+  const std::string msg = error_of("other-build");
+  CHECK_THAT(msg, Contains(std::string(RAILVIB_TEST_PLUGIN_DIR) + "/railvib_plugin_other-build.so"));
+  CHECK_THAT(msg, Contains("Eigen version: plugin ") && Contains("EIGEN_MAX_ALIGN_BYTES: plugin 0, host ") &&
+                      Contains("EIGEN_DONT_ALIGN: plugin 1, host 0") && Contains("rebuild the plugin"));
+  // What agrees is not listed as a difference.
+  CHECK_THAT(msg, !Contains("sizeof(double)") && !Contains("standard library:"));
+}
+
 TEST_CASE("A library that is not a plugin is refused", "[plugins]") {
   PluginPathEnv env(RAILVIB_TEST_PLUGIN_DIR);
   CHECK_THAT(error_of("not-a-plugin"), Contains("is not a railvib plugin"));
@@ -81,7 +93,7 @@ TEST_CASE("Listing survives broken plugins and reports them", "[plugins]") {
   PluginPathEnv env(RAILVIB_TEST_PLUGIN_DIR);
   std::vector<std::string> problems;
   const auto infos = PluginLoader().list(&problems);
-  CHECK(problems.size() == 2);  // wrong-abi and not-a-plugin
+  CHECK(problems.size() == 3);  // wrong-abi, other-build and not-a-plugin
   bool has_throws = false;
   for (const auto& i : infos) has_throws = has_throws || i.name == "throws";
   CHECK(has_throws);  // loadable: it only throws when asked for an object

@@ -12,6 +12,7 @@ extern "C" __attribute__((visibility("default"))) const railvib_plugin_descripto
       "0.0.1",
       "makes no object (test)",
       [](const ::railvib::Parameters*, const ::railvib::PluginContext*) -> void* { return nullptr; },
-      [](void*) { std::abort(); }};
+      [](void*) { std::abort(); },
+      ::railvib::plugin::build_signature_here()};
   return &descriptor;
 }

@@ -4,6 +4,6 @@
 extern "C" __attribute__((visibility("default"))) const railvib_plugin_descriptor* railvib_plugin_entry() {
   static const railvib_plugin_descriptor d{railvib::plugin::kAbiVersion + 41, 1, "wrong-abi", "0", "",
                                            [](const railvib::Parameters*, const railvib::PluginContext*) -> void* { return nullptr; },
-                                           [](void*) {}};
+                                           [](void*) {}, railvib::plugin::build_signature_here()};
   return &d;
 }

@@ -25,6 +25,43 @@ struct Library {
   const railvib_plugin_descriptor* descriptor = nullptr;
 };
 
+std::string str(const char* s) { return s != nullptr ? s : "?"; }
+
+std::string describe(const railvib_build_signature& s) {
+  std::ostringstream o;
+  o << str(s.compiler) << ' ' << s.compiler_major << '.' << s.compiler_minor << '.' << s.compiler_patch << ", "
+    << str(s.standard_library) << ' ' << s.standard_library_version << ", Eigen " << s.eigen_world << '.'
+    << s.eigen_major << '.' << s.eigen_minor;
+  return o.str();
+}
+
+// What differs between the plugin's build and the host's where it decides
+// whether C++ objects can cross (empty: compatible). The compiler's version
+// and the standard library's release are recorded but not compared: GCC and
+// Clang keep the Itanium C++ ABI across versions, and a plugin runs on the
+// host's (newer or equal) libstdc++ once loaded. The compiler family is
+// compared: mixing them is allowed by the ABI but untested here.
+std::string build_mismatch(const railvib_build_signature& p, const railvib_build_signature& h) {
+  std::ostringstream o;
+  auto differs = [&](const char* what, const std::string& plugin, const std::string& host) {
+    if (plugin != host) o << "\n    " << what << ": plugin " << plugin << ", host " << host;
+  };
+  auto num = [](long v) { return std::to_string(v); };
+  differs("compiler", str(p.compiler), str(h.compiler));
+  differs("standard library", str(p.standard_library), str(h.standard_library));
+  differs("_GLIBCXX_USE_CXX11_ABI (std::string layout)", num(p.cxx11_string_abi), num(h.cxx11_string_abi));
+  differs("Eigen version", num(p.eigen_world) + "." + num(p.eigen_major) + "." + num(p.eigen_minor),
+          num(h.eigen_world) + "." + num(h.eigen_major) + "." + num(h.eigen_minor));
+  differs("EIGEN_MAX_ALIGN_BYTES", num(p.eigen_max_align_bytes), num(h.eigen_max_align_bytes));
+  differs("EIGEN_MAX_STATIC_ALIGN_BYTES", num(p.eigen_max_static_align_bytes), num(h.eigen_max_static_align_bytes));
+  differs("EIGEN_DONT_ALIGN", num(p.eigen_dont_align), num(h.eigen_dont_align));
+  differs("EIGEN_DONT_VECTORIZE", num(p.eigen_dont_vectorize), num(h.eigen_dont_vectorize));
+  differs("sizeof(double)", num(p.sizeof_double), num(h.sizeof_double));
+  differs("sizeof(size_t)", num(p.sizeof_size_t), num(h.sizeof_size_t));
+  differs("sizeof(void*)", num(p.sizeof_pointer), num(h.sizeof_pointer));
+  return o.str();
+}
+
 // Opens a library and validates its descriptor; throws PluginError.
 Library open_library(const fs::path& file) {
   dlerror();
@@ -44,6 +81,12 @@ Library open_library(const fs::path& file) {
   if (d->abi_version != plugin::kAbiVersion) {
     throw PluginError("'" + file.string() + "' was built for plugin ABI " + std::to_string(d->abi_version) +
                       ", this railvib uses ABI " + std::to_string(plugin::kAbiVersion) + ": rebuild the plugin");
+  }
+  static const railvib_build_signature host = plugin::build_signature_here();
+  if (const std::string diff = build_mismatch(d->build, host); !diff.empty()) {
+    throw PluginError("'" + file.string() + "' was built with " + describe(d->build) + ", this railvib with " +
+                      describe(host) + "; objects cannot cross safely:" + diff +
+                      "\n  rebuild the plugin with the same toolchain, Eigen and flags as railvib");
   }
   if (d->name == nullptr || d->create == nullptr || d->destroy == nullptr) {
     throw PluginError("'" + file.string() + "': incomplete plugin descriptor");

@@ -4,7 +4,8 @@
 // A plugin is a shared library (CMake MODULE, built with railvib_add_plugin)
 // that exports exactly one C symbol, `railvib_plugin_entry`, returning a
 // pointer to a static descriptor. The host reads `abi_version` first and
-// refuses a library built against another ABI; then it checks `kind` and
+// refuses a library built against another ABI, then one built with another
+// standard library, Eigen or alignment (the build signature); then it checks `kind` and
 // `name`, and calls `create` to make objects. Every object made by a plugin
 // keeps the library loaded while it lives.
 //
@@ -15,7 +16,10 @@
 // where MySoil has a constructor MySoil(const railvib::Parameters&), or
 // MySoil(const railvib::Parameters&, const railvib::PluginContext&) when it
 // needs what the host knows of the site (context.hpp).
+#include <cstddef>
 #include <type_traits>
+
+#include <Eigen/Core>
 
 #include <railvib/core/parameters.hpp>
 #include <railvib/plugin/context.hpp>
@@ -26,8 +30,9 @@ namespace railvib::plugin {
 /// descriptor, PluginContext, DynamicSystem, …) changes. 2: create() takes a
 /// PluginContext (the soil and footprint, typed) instead of reserved dotted
 /// parameters, and DynamicSystem gained make_stage_solver, force_scale and
-/// dof_name (implicit stages, docs/integrators.md).
-inline constexpr int kAbiVersion = 2;
+/// dof_name (implicit stages, docs/integrators.md). 3: the descriptor ends
+/// with the build signature (railvib_build_signature) the host compares.
+inline constexpr int kAbiVersion = 3;
 
 enum class Kind : int { foundation = 1, integrator = 2 };
 
@@ -54,6 +59,68 @@ Type* make(const Parameters& parameters, const PluginContext* context) {
 }  // namespace railvib::plugin
 
 extern "C" {
+/// What a library was built with, as far as it decides whether C++ objects
+/// (std::string, std::vector, Eigen matrices, exceptions) can cross between
+/// host and plugin. Filled by railvib_build_signature_here() in the plugin's
+/// own translation unit; the host compares it with its own (docs/plugins.md).
+struct railvib_build_signature {
+  const char* compiler;            ///< "gcc", "clang", … (informational with its version)
+  int compiler_major, compiler_minor, compiler_patch;
+  const char* standard_library;    ///< "libstdc++" or "libc++"
+  long standard_library_version;   ///< __GLIBCXX__ (a date) or _LIBCPP_VERSION
+  int cxx11_string_abi;            ///< _GLIBCXX_USE_CXX11_ABI (libstdc++), else −1
+  int eigen_world, eigen_major, eigen_minor;
+  int eigen_max_align_bytes;         ///< EIGEN_MAX_ALIGN_BYTES
+  int eigen_max_static_align_bytes;  ///< EIGEN_MAX_STATIC_ALIGN_BYTES
+  int eigen_dont_align;              ///< EIGEN_DONT_ALIGN or EIGEN_DONT_ALIGN_STATICALLY defined
+  int eigen_dont_vectorize;          ///< EIGEN_DONT_VECTORIZE defined
+  int sizeof_double, sizeof_size_t, sizeof_pointer;
+};
+}
+
+namespace railvib::plugin {
+
+/// The signature of the translation unit that expands this (inline on
+/// purpose: each library evaluates the macros with its own compiler flags).
+inline railvib_build_signature build_signature_here() {
+  railvib_build_signature s{};
+#if defined(__clang__)
+  s.compiler = "clang";
+  s.compiler_major = __clang_major__, s.compiler_minor = __clang_minor__, s.compiler_patch = __clang_patchlevel__;
+#elif defined(__GNUC__)
+  s.compiler = "gcc";
+  s.compiler_major = __GNUC__, s.compiler_minor = __GNUC_MINOR__, s.compiler_patch = __GNUC_PATCHLEVEL__;
+#else
+  s.compiler = "unknown";
+#endif
+#if defined(_LIBCPP_VERSION)
+  s.standard_library = "libc++";
+  s.standard_library_version = _LIBCPP_VERSION;
+  s.cxx11_string_abi = -1;
+#elif defined(__GLIBCXX__)
+  s.standard_library = "libstdc++";
+  s.standard_library_version = __GLIBCXX__;
+  s.cxx11_string_abi = _GLIBCXX_USE_CXX11_ABI;
+#else
+  s.standard_library = "unknown";
+  s.cxx11_string_abi = -1;
+#endif
+  s.eigen_world = EIGEN_WORLD_VERSION, s.eigen_major = EIGEN_MAJOR_VERSION, s.eigen_minor = EIGEN_MINOR_VERSION;
+  s.eigen_max_align_bytes = EIGEN_MAX_ALIGN_BYTES;
+  s.eigen_max_static_align_bytes = EIGEN_MAX_STATIC_ALIGN_BYTES;
+#if defined(EIGEN_DONT_ALIGN) || defined(EIGEN_DONT_ALIGN_STATICALLY)
+  s.eigen_dont_align = 1;
+#endif
+#if defined(EIGEN_DONT_VECTORIZE)
+  s.eigen_dont_vectorize = 1;
+#endif
+  s.sizeof_double = sizeof(double), s.sizeof_size_t = sizeof(std::size_t), s.sizeof_pointer = sizeof(void*);
+  return s;
+}
+
+}  // namespace railvib::plugin
+
+extern "C" {
 /// The descriptor a plugin exports (layout frozen for a given abi_version).
 struct railvib_plugin_descriptor {
   int abi_version;        ///< railvib::plugin::kAbiVersion the plugin was built with
@@ -67,6 +134,9 @@ struct railvib_plugin_descriptor {
   /// `destroy`. May throw railvib::InputError.
   void* (*create)(const railvib::Parameters* parameters, const railvib::PluginContext* context);
   void (*destroy)(void* object);
+  /// What the plugin was built with (ABI 3); the host refuses a library whose
+  /// signature differs from its own where it matters, saying what differs.
+  railvib_build_signature build;
 };
 
 using railvib_plugin_entry_fn = const railvib_plugin_descriptor* (*)();
@@ -81,6 +151,7 @@ using railvib_plugin_entry_fn = const railvib_plugin_descriptor* (*)();
         [](const ::railvib::Parameters* p, const ::railvib::PluginContext* c) -> void* {                     \
           return static_cast<BASE*>(::railvib::plugin::detail::make<TYPE>(*p, c));                          \
         },                                                                                                  \
-        [](void* object) { delete static_cast<BASE*>(object); }};                                           \
+        [](void* object) { delete static_cast<BASE*>(object); },                                            \
+        ::railvib::plugin::build_signature_here()};                                                         \
     return &descriptor;                                                                                     \
   }
