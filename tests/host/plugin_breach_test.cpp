@@ -9,16 +9,14 @@
 #include <railvib/host/plugin_loader.hpp>
 #include <railvib/track/track_model.hpp>
 
+#include "host/plugin_path_env.hpp"
 #include "support/track_fixtures.hpp"
 
 using namespace railvib;
+using railvib::testing::PluginPathEnv;
 using Catch::Matchers::Contains;
 
 namespace {
-struct PluginPathEnv {
-  explicit PluginPathEnv(const std::string& value) { setenv("RAILVIB_PLUGIN_PATH", value.c_str(), 1); }
-  ~PluginPathEnv() { unsetenv("RAILVIB_PLUGIN_PATH"); }
-};
 
 std::string file_of(const std::string& name) { return std::string(RAILVIB_TEST_PLUGIN_DIR) + "/" + PluginLoader::file_name(name); }
 

@@ -7,17 +7,13 @@
 
 #include <railvib/host/plugin_loader.hpp>
 
+#include "host/plugin_path_env.hpp"
 #include "support/track_fixtures.hpp"
 
 using namespace railvib;
+using railvib::testing::PluginPathEnv;
 using Catch::Matchers::Contains;
 
-namespace {
-struct PluginPathEnv {
-  explicit PluginPathEnv(const std::string& value) { setenv("RAILVIB_PLUGIN_PATH", value.c_str(), 1); }
-  ~PluginPathEnv() { unsetenv("RAILVIB_PLUGIN_PATH"); }
-};
-}  // namespace
 
 TEST_CASE("A plugin whose descriptor names another plugin is refused, naming both", "[plugins]") {
   PluginPathEnv env(RAILVIB_TEST_PLUGIN_DIR);

@@ -9,17 +9,15 @@
 
 #include <railvib/host/plugin_loader.hpp>
 
+#include "host/plugin_path_env.hpp"
 #include "support/track_fixtures.hpp"
 
 using namespace railvib;
+using railvib::testing::PluginPathEnv;
 namespace fs = std::filesystem;
 using Catch::Matchers::Contains;
 
 namespace {
-struct PluginPathEnv {
-  explicit PluginPathEnv(const std::string& value) { setenv("RAILVIB_PLUGIN_PATH", value.c_str(), 1); }
-  ~PluginPathEnv() { unsetenv("RAILVIB_PLUGIN_PATH"); }
-};
 
 std::string error_of(const std::string& name, const Parameters& p = testing::params({})) {
   try {

@@ -73,9 +73,10 @@ TEST_CASE("Study plugins load when allowed by the environment or in code", "[plu
   {
     const Study study = load_study(s.file);
     CHECK(study.require_foundation()->dofs_per_sleeper() == 1);
-    bool from_study = false;
+    // The first "clm" listed wins (the copy named study-clm also calls itself clm).
+    bool from_study = false, seen = false;
     for (const auto& i : study.plugin_loader().list())
-      if (i.name == "clm") from_study = i.path == clm;
+      if (i.name == "clm" && !seen) seen = true, from_study = i.path == clm;
     CHECK(from_study);
   }
   unsetenv("RAILVIB_ALLOW_STUDY_PLUGINS");
