@@ -244,8 +244,7 @@ void run_case(const Plan& plan, const Case& k, const fs::path& dir, FreeFieldMod
 
   t0 = Clock::now();
   const auto& tc = st.require_track();
-  soil::Footprint fp{tc.sleeper_length_m, tc.sleeper_width_m};
-  if (!(fp.length_m > 0 && fp.width_m > 0)) fp = {};
+  const soil::Footprint fp = st.free_field_footprint();  // checked when planned
   const propagation::Site site{st.soil->layers, fp, tc.spacing_m, tc.sleepers / 2, st.soil->receivers_m};
   const auto model = models.get(site, forces, c);
   const auto r = model->velocity(forces, 1);

@@ -3,11 +3,14 @@
 #include <dlfcn.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cstdlib>
 #include <set>
 #include <sstream>
 
 #include <railvib/core/keys.hpp>
+
+#include "checked_plugins.hpp"
 
 namespace railvib {
 namespace fs = std::filesystem;
@@ -21,6 +24,43 @@ struct Library {
   std::shared_ptr<void> handle;
   const railvib_plugin_descriptor* descriptor = nullptr;
 };
+
+std::string str(const char* s) { return s != nullptr ? s : "?"; }
+
+std::string describe(const railvib_build_signature& s) {
+  std::ostringstream o;
+  o << str(s.compiler) << ' ' << s.compiler_major << '.' << s.compiler_minor << '.' << s.compiler_patch << ", "
+    << str(s.standard_library) << ' ' << s.standard_library_version << ", Eigen " << s.eigen_world << '.'
+    << s.eigen_major << '.' << s.eigen_minor;
+  return o.str();
+}
+
+// What differs between the plugin's build and the host's where it decides
+// whether C++ objects can cross (empty: compatible). The compiler's version
+// and the standard library's release are recorded but not compared: GCC and
+// Clang keep the Itanium C++ ABI across versions, and a plugin runs on the
+// host's (newer or equal) libstdc++ once loaded. The compiler family is
+// compared: mixing them is allowed by the ABI but untested here.
+std::string build_mismatch(const railvib_build_signature& p, const railvib_build_signature& h) {
+  std::ostringstream o;
+  auto differs = [&](const char* what, const std::string& plugin, const std::string& host) {
+    if (plugin != host) o << "\n    " << what << ": plugin " << plugin << ", host " << host;
+  };
+  auto num = [](long v) { return std::to_string(v); };
+  differs("compiler", str(p.compiler), str(h.compiler));
+  differs("standard library", str(p.standard_library), str(h.standard_library));
+  differs("_GLIBCXX_USE_CXX11_ABI (std::string layout)", num(p.cxx11_string_abi), num(h.cxx11_string_abi));
+  differs("Eigen version", num(p.eigen_world) + "." + num(p.eigen_major) + "." + num(p.eigen_minor),
+          num(h.eigen_world) + "." + num(h.eigen_major) + "." + num(h.eigen_minor));
+  differs("EIGEN_MAX_ALIGN_BYTES", num(p.eigen_max_align_bytes), num(h.eigen_max_align_bytes));
+  differs("EIGEN_MAX_STATIC_ALIGN_BYTES", num(p.eigen_max_static_align_bytes), num(h.eigen_max_static_align_bytes));
+  differs("EIGEN_DONT_ALIGN", num(p.eigen_dont_align), num(h.eigen_dont_align));
+  differs("EIGEN_DONT_VECTORIZE", num(p.eigen_dont_vectorize), num(h.eigen_dont_vectorize));
+  differs("sizeof(double)", num(p.sizeof_double), num(h.sizeof_double));
+  differs("sizeof(size_t)", num(p.sizeof_size_t), num(h.sizeof_size_t));
+  differs("sizeof(void*)", num(p.sizeof_pointer), num(h.sizeof_pointer));
+  return o.str();
+}
 
 // Opens a library and validates its descriptor; throws PluginError.
 Library open_library(const fs::path& file) {
@@ -41,6 +81,12 @@ Library open_library(const fs::path& file) {
   if (d->abi_version != plugin::kAbiVersion) {
     throw PluginError("'" + file.string() + "' was built for plugin ABI " + std::to_string(d->abi_version) +
                       ", this railvib uses ABI " + std::to_string(plugin::kAbiVersion) + ": rebuild the plugin");
+  }
+  static const railvib_build_signature host = plugin::build_signature_here();
+  if (const std::string diff = build_mismatch(d->build, host); !diff.empty()) {
+    throw PluginError("'" + file.string() + "' was built with " + describe(d->build) + ", this railvib with " +
+                      describe(host) + "; objects cannot cross safely:" + diff +
+                      "\n  rebuild the plugin with the same toolchain, Eigen and flags as railvib");
   }
   if (d->name == nullptr || d->create == nullptr || d->destroy == nullptr) {
     throw PluginError("'" + file.string() + "': incomplete plugin descriptor");
@@ -73,7 +119,28 @@ fs::path PluginLoader::builtin_dir() {
 
 std::string PluginLoader::file_name(const std::string& name) { return kPrefix + name + kSuffix; }
 
-PluginLoader::PluginLoader(std::vector<fs::path> study_paths) {
+namespace {
+std::atomic<bool> g_study_plugins{false};  // allowed in code (the CLI flag)
+
+std::string refusal(const fs::path& file) {
+  return "'" + file.string() +
+         "' would be loaded from the study's plugin_path: a study file must not run code by surprise. If you trust "
+         "this library, allow study plugins with `railvib --allow-study-plugins ...` or RAILVIB_ALLOW_STUDY_PLUGINS=1 "
+         "(Python: railvib.run_study(..., allow_study_plugins=True)), or put its folder in RAILVIB_PLUGIN_PATH";
+}
+}  // namespace
+
+bool study_plugins_allowed() {
+  if (g_study_plugins.load()) return true;
+  const char* env = std::getenv("RAILVIB_ALLOW_STUDY_PLUGINS");
+  return env != nullptr && std::string(env) == "1";
+}
+
+void set_study_plugins_allowed(bool allowed) { g_study_plugins.store(allowed); }
+
+bool PluginLoader::gated(std::size_t i) const { return gate_study_paths_ && i >= study_begin_ && i < study_end_; }
+
+PluginLoader::PluginLoader(std::vector<fs::path> study_paths, bool gate_study_paths) : gate_study_paths_(gate_study_paths) {
   if (const char* env = std::getenv("RAILVIB_PLUGIN_PATH")) {
     std::stringstream ss(env);
     std::string item;
@@ -81,14 +148,17 @@ PluginLoader::PluginLoader(std::vector<fs::path> study_paths) {
       if (!item.empty()) path_.emplace_back(item);
     }
   }
+  study_begin_ = path_.size();
   for (auto& p : study_paths) path_.push_back(std::move(p));
+  study_end_ = path_.size();
   if (auto b = builtin_dir(); !b.empty()) path_.push_back(b);
 }
 
 std::vector<PluginInfo> PluginLoader::list(std::vector<std::string>* problems) const {
   std::vector<PluginInfo> out;
   std::set<std::string> seen;
-  for (const auto& dir : path_) {
+  for (std::size_t di = 0; di < path_.size(); ++di) {
+    const fs::path& dir = path_[di];
     std::error_code ec;
     if (!fs::is_directory(dir, ec)) continue;
     std::vector<fs::path> files;
@@ -99,6 +169,11 @@ std::vector<PluginInfo> PluginLoader::list(std::vector<std::string>* problems) c
     for (const auto& f : files) {
       const std::string name = name_from_file(f);
       if (seen.count(name)) continue;
+      if (gated(di)) {  // never dlopen it: its constructors would run
+        seen.insert(name);
+        if (problems) problems->push_back("not loaded: " + refusal(f));
+        continue;
+      }
       try {
         Library lib = open_library(f);
         seen.insert(name);
@@ -114,14 +189,15 @@ std::vector<PluginInfo> PluginLoader::list(std::vector<std::string>* problems) c
 }
 
 std::shared_ptr<void> PluginLoader::make(plugin::Kind kind, const std::string& name, const Parameters& parameters,
-                                         const PluginContext& context) const {
+                                         const PluginContext& context, std::string& who) const {
   const char* kind_str = plugin::kind_name(static_cast<int>(kind));
   std::vector<std::string> tried;
-  for (const auto& dir : path_) {
-    const fs::path file = dir / file_name(name);
+  for (std::size_t di = 0; di < path_.size(); ++di) {
+    const fs::path file = path_[di] / file_name(name);
     tried.push_back(file.string());
     std::error_code ec;
     if (!fs::exists(file, ec)) continue;
+    if (gated(di)) throw PluginError(std::string(kind_str) + " plugin '" + name + "': " + refusal(file));
     Library lib = open_library(file);
     const auto* d = lib.descriptor;
     if (d->kind != static_cast<int>(kind)) {
@@ -158,6 +234,7 @@ std::shared_ptr<void> PluginLoader::make(plugin::Kind kind, const std::string& n
     auto handle = lib.handle;
     std::shared_ptr<void> owned(object, [destroy, handle](void* o) { destroy(o); });
     parameters.require_all_used();
+    who = std::string(kind_str) + " plugin '" + name + "' (" + file.string() + ")";
     return owned;
   }
   std::ostringstream msg;
@@ -174,14 +251,16 @@ std::shared_ptr<void> PluginLoader::make(plugin::Kind kind, const std::string& n
 
 std::shared_ptr<Foundation> PluginLoader::make_foundation(const std::string& name, const Parameters& parameters,
                                                          const PluginContext& context) const {
-  auto obj = make(plugin::Kind::foundation, name, parameters, context);
+  std::string who;
+  auto obj = make(plugin::Kind::foundation, name, parameters, context, who);
   // The object was made as a Foundation* (see RAILVIB_DEFINE_PLUGIN_).
-  return std::shared_ptr<Foundation>(obj, static_cast<Foundation*>(obj.get()));
+  return host::checked(std::shared_ptr<Foundation>(obj, static_cast<Foundation*>(obj.get())), std::move(who));
 }
 
 std::shared_ptr<Integrator> PluginLoader::make_integrator(const std::string& name, const Parameters& parameters) const {
-  auto obj = make(plugin::Kind::integrator, name, parameters, PluginContext{});
-  return std::shared_ptr<Integrator>(obj, static_cast<Integrator*>(obj.get()));
+  std::string who;
+  auto obj = make(plugin::Kind::integrator, name, parameters, PluginContext{}, who);
+  return host::checked(std::shared_ptr<Integrator>(obj, static_cast<Integrator*>(obj.get())), std::move(who));
 }
 
 PluginContext foundation_context(const track::TrackConfig& track, const std::vector<soil::Layer>& soil_layers) {
