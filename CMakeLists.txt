@@ -5,6 +5,7 @@ option(RAILVIB_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(RAILVIB_BUILD_BENCHMARKS "Build the benchmark programs" ON)
 option(RAILVIB_BUILD_EXAMPLES "Build the example programs" ON)
 option(RAILVIB_BUILD_PYTHON "Build the Python module when pybind11, Python 3 and numpy are found (docs/python.md)" ON)
+option(RAILVIB_BUILD_FUZZERS "Build the libFuzzer targets of the readers (clang only; docs/fuzzing.md)" OFF)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -15,6 +16,14 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 include(GNUInstallDirs)
+if(RAILVIB_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "RAILVIB_BUILD_FUZZERS needs clang (libFuzzer): e.g. CXX=clang++-16; see docs/fuzzing.md")
+  endif()
+  # Every library the readers use is instrumented, so coverage guides the fuzzer through them.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake ${CMAKE_CURRENT_SOURCE_DIR}/plugins/cmake)
 
 # The build tree mirrors the install tree: bin/, lib/, lib/railvib/plugins/.
@@ -71,6 +80,9 @@ if(RAILVIB_BUILD_EXAMPLES)
 endif()
 if(RAILVIB_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)
+endif()
+if(RAILVIB_BUILD_FUZZERS OR RAILVIB_BUILD_TESTS)
+  add_subdirectory(fuzz)  # the entry points; the fuzzers themselves only with RAILVIB_BUILD_FUZZERS
 endif()
 if(RAILVIB_BUILD_TESTS)
   enable_testing()

@@ -38,5 +38,9 @@ foreach(dir IN LISTS RAILVIB_TEST_DIRS)
     # The case table is TOML (tests/catalogue/cases.toml).
     target_link_libraries(${target} PRIVATE tomlplusplus::tomlplusplus)
   endif()
+  if(concept STREQUAL "fuzz")
+    # Replays the fuzzers' seeds and kept crashing inputs (fuzz/, docs/fuzzing.md).
+    target_link_libraries(${target} PRIVATE railvib_fuzz_entries)
+  endif()
   catch_discover_tests(${target} TEST_PREFIX "${concept}: " PROPERTIES TIMEOUT 300)
 endforeach()
