@@ -168,6 +168,11 @@ VehicleConfig read_vehicle(const Table& t, const Document& doc) {
     c.preset = t.string("preset");
     if (c.preset != "thalys") t.fail("preset", "unknown preset \"" + c.preset + "\" (available: thalys)");
     c.composition = thalys_composition();
+    // The preset's parts have no place in the study file: a breach (a wheel
+    // radius too large for its wheelset spacing) is the study's key's fault.
+    check_structure(c.composition, c.wheel_radius_m, [&](CompositionPart, std::size_t, const std::string&, const std::string& reason) {
+      t.fail(t.has("wheel_radius") ? "wheel_radius" : "preset", "the preset \"" + c.preset + "\" does not fit: " + reason);
+    });
   } else if (has_file) {
     const std::string file = t.string("composition_file");
     const auto path = doc.resolve(file);
