@@ -14,6 +14,8 @@
 #include <string>
 #include <vector>
 
+#include <railvib/irregularity/rail_profile.hpp>
+
 #include "entries.hpp"
 
 namespace fs = std::filesystem;
@@ -79,4 +81,21 @@ TEST_CASE("fuzz_composition inputs: accepted, or refused with an InputError nami
 
 TEST_CASE("fuzz_csv inputs: accepted, or refused with an InputError naming the file", "[fuzz]") {
   replay("csv", railvib::fuzz::csv_entry);
+}
+
+TEST_CASE("A measured profile whose smallest spacing would resample it far finer than its rows is refused", "[fuzz]") {
+  // fuzz_csv's timeout (fuzz/regressions/csv/profile-near-duplicate-spacing.csv):
+  // 5 rows, x from 0 to 5e5 m, smallest spacing 0.04 m (row 5): the grid
+  // would hold 5e5 / 0.04 + 1 = 12500001 samples, far above 16 per row.
+  const fs::path file = fs::path(RAILVIB_SOURCE_DIR) / "fuzz/regressions/csv/profile-near-duplicate-spacing.csv";
+  const std::string bytes = slurp(file);
+  const fs::path csv = fs::temp_directory_path() / "railvib-fuzz-profile-spacing.csv";
+  {
+    std::ofstream out(csv, std::ios::binary);
+    out << bytes.substr(1);  // less the selector byte
+  }
+  using Catch::Matchers::Contains;
+  CHECK_THROWS_WITH(railvib::irregularity::measured_profile(csv),
+                    Contains(csv.string() + ":5:1: x_m: the smallest spacing, 0.04 m (row 5), would resample the profile to 1.25e+07 samples, more than 16 per row of the file (5 rows)"));
+  fs::remove(csv);
 }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <sstream>
 
 #include <railvib/core/error.hpp>
 #include <railvib/io/csv.hpp>
@@ -50,17 +51,24 @@ RailProfile measured_profile(const std::filesystem::path& file) {
     if (!std::isfinite(h[i])) throw InputError(row, "h_m", "not a finite number (row " + std::to_string(i + 2) + ")");
   }
   double dx = 1e300;
+  std::size_t finest = 1;
   for (std::size_t i = 1; i < x.size(); ++i) {
     const double d = x[i] - x[i - 1];
     if (!(d > 0)) throw InputError({file.string(), static_cast<int>(i + 2), 1}, "x_m", "x must increase strictly");
-    dx = std::min(dx, d);
+    if (d < dx) dx = d, finest = i;
   }
-  // Resampled on the smallest spacing: bounded so that one near-duplicate x
-  // cannot ask for an unbounded grid (1e8 samples: 800 MB).
+  // Resampled on the smallest spacing: at most kSamplesPerRow samples per row
+  // of the file, so that one near-duplicate x (a typo, a repeated reading)
+  // cannot ask for a grid far finer than the data, with the time and memory
+  // that go with it (found by fuzz_csv: 6 rows asked for 1.25e7 samples).
+  constexpr double kSamplesPerRow = 16;
   const double samples = std::floor((x.back() - x.front()) / dx + 1e-9) + 1;
-  if (samples > 1e8) {
-    throw InputError({file.string(), 1, 1}, "x_m",
-                     "resampling on the smallest spacing (" + std::to_string(dx) + " m) needs more than 1e8 samples");
+  if (!(samples <= kSamplesPerRow * static_cast<double>(x.size()))) {
+    std::ostringstream m;
+    m << "the smallest spacing, " << dx << " m (row " << finest + 2 << "), would resample the profile to " << samples
+      << " samples, more than " << kSamplesPerRow << " per row of the file (" << x.size()
+      << " rows): resample the file uniformly first";
+    throw InputError({file.string(), static_cast<int>(finest + 2), 1}, "x_m", m.str());
   }
   const auto n = static_cast<std::size_t>(samples);
   std::vector<double> hu(n), su(n);
