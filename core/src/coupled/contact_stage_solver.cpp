@@ -22,6 +22,8 @@
 // the force scale. Nothing is assembled and nothing allocated per stage.
 #include "contact_stage_solver.hpp"
 
+#include "../numeric/all_finite.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -373,17 +375,6 @@ class ContactStageSolverImpl final : public StageSolver {
     int dof_min = 0, dof_max = 0;  ///< smallest and largest of the element's DOFs
   };
 
-  // Four running sums, which the compiler keeps in one vector register: a
-  // NaN or Inf anywhere makes one of them non-finite.
-  static bool all_finite(const double* x, int n) {
-    std::array<double, 4> sum{};
-    int i = 0;
-    for (; i + 4 <= n; i += 4)
-      for (std::size_t k = 0; k < 4; ++k) sum[k] += x[i + static_cast<int>(k)];
-    for (; i < n; ++i) sum[0] += x[i];
-    return std::isfinite(sum[0] + sum[1] + sum[2] + sum[3]);
-  }
-
   static bool increments_at_round_off(double step, double previous) {
     // As the assembled solver: at the last bits, or no longer halving deep
     // inside the converged range (relative increments).
@@ -604,7 +595,7 @@ class ContactStageSolverImpl final : public StageSolver {
         for (int i = 0; i < nt_; ++i) ao[i] = ah[i] + ca * xi[i];
       else
         for (int i = 0; i < nt_; ++i) ao[i] = ca * xi[i];
-      finite_ = all_finite(xi, nt_);
+      finite_ = numeric::all_finite(xi, static_cast<std::size_t>(nt_));
     }
     x.head(nv_) = xv_;
     if (!finite_) {

@@ -1,5 +1,7 @@
 #include "checked_plugins.hpp"
 
+#include "../numeric/all_finite.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -131,39 +133,7 @@ class CheckedFoundation final : public Foundation {
   int dofs_ = 0;
 };
 
-// Whether every entry is finite, at the cost of a vectorised sum (eight
-// running sums in two vector registers, AVX2 where the processor has it; a
-// NaN or Inf anywhere makes one non-finite): Eigen's allFinite() compares
-// entry by entry and showed in the step loop. A sum that overflows on finite
-// entries is confirmed entry by entry.
-using Lanes = double __attribute__((vector_size(32)));
-[[gnu::always_inline]] inline bool sum_is_finite(const double* p, Eigen::Index n) {
-  Lanes s0{}, s1{};
-  Eigen::Index i = 0;
-  for (; i + 8 <= n; i += 8) {
-    Lanes a, b;
-    __builtin_memcpy(&a, p + i, sizeof a);
-    __builtin_memcpy(&b, p + i + 4, sizeof b);
-    s0 += a;
-    s1 += b;
-  }
-  double t = 0;
-  for (; i < n; ++i) t += p[i];
-  const Lanes s = s0 + s1;
-  return std::isfinite(s[0] + s[1] + s[2] + s[3] + t);
-}
-bool sum_is_finite_default(const double* p, Eigen::Index n) { return sum_is_finite(p, n); }
-#if defined(__x86_64__) && defined(__GNUC__)
-__attribute__((target("avx2"))) bool sum_is_finite_avx2(const double* p, Eigen::Index n) { return sum_is_finite(p, n); }
-const bool kAvx2 = __builtin_cpu_supports("avx2");
-#else
-bool sum_is_finite_avx2(const double* p, Eigen::Index n) { return sum_is_finite(p, n); }
-const bool kAvx2 = false;
-#endif
-bool all_finite(const Eigen::VectorXd& x) {
-  const bool fast = kAvx2 ? sum_is_finite_avx2(x.data(), x.size()) : sum_is_finite_default(x.data(), x.size());
-  return fast || x.allFinite();
-}
+bool all_finite(const Eigen::VectorXd& x) { return numeric::all_finite(x.data(), static_cast<std::size_t>(x.size())); }
 
 class CheckedIntegrator final : public Integrator {
  public:

@@ -9,7 +9,7 @@
 //     add_dynamic_stiffness() leaves Z finite (per frequency, O(n²) against
 //     the O(n³)-class factorisation that follows).
 //   Integrator: a step reported as successful leaves t finite, advanced and
-//     not past t_end, and q, q̇ finite (two allFinite() per step).
+//     not past t_end, and q, q̇ finite (one vectorised sum each per step).
 #include <memory>
 #include <string>
 
