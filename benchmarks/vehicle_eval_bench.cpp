@@ -72,6 +72,16 @@ void print(const char* what, const Figures& f) {
 void full(const mb::Model& m, mb::Workspace& ws, const Eigen::VectorXd& q, const Eigen::VectorXd& qd, double t) {
   mb::evaluate(m, ws, q, qd, t);
 }
+// The vehicle residual r = M q̈ + h − g an implicit stage needs, two ways.
+Eigen::VectorXd residual_qdd, residual_r;
+void assembled_residual(const mb::Model& m, mb::Workspace& ws, const Eigen::VectorXd& q, const Eigen::VectorXd& qd, double t) {
+  mb::evaluate(m, ws, q, qd, t);
+  residual_r.noalias() = ws.M * residual_qdd;
+  residual_r += ws.h - ws.g;
+}
+void direct_residual(const mb::Model& m, mb::Workspace& ws, const Eigen::VectorXd& q, const Eigen::VectorXd& qd, double t) {
+  mb::residual(m, ws, q, qd, residual_qdd, t, residual_r);
+}
 void kinematics_only(const mb::Model& m, mb::Workspace& ws, const Eigen::VectorXd& q, const Eigen::VectorXd& qd, double t) {
   mb::update_kinematics(m, ws, q, qd, t);
 }
@@ -89,6 +99,10 @@ int main(int argc, char** argv) {
   print("evaluate M,h,g (gravity + suspensions)", a);
   const Figures b = time_evaluate(contact, per_batch, full);
   print("evaluate M,h,g (+ rigid-rail Hertz user force)", b);
+  residual_qdd = Eigen::VectorXd::LinSpaced(plain.mb.dofs(), -0.3, 0.4);
+  residual_r.resize(plain.mb.dofs());
+  print("residual M q̈ + h − g from evaluate", time_evaluate(contact, per_batch, assembled_residual));
+  print("residual M q̈ + h − g by residual()", time_evaluate(contact, per_batch, direct_residual));
   print("update_kinematics only", time_evaluate(plain, per_batch, kinematics_only));
   mb::Workspace ws(contact.mb);
   const Eigen::VectorXd q = Eigen::VectorXd::Constant(72, -1e-4), qd = Eigen::VectorXd::Zero(72);

@@ -14,7 +14,7 @@
 
 using namespace railvib::multibody;
 
-TEST_CASE("evaluate and update_kinematics allocate nothing") {
+TEST_CASE("evaluate, residual and update_kinematics allocate nothing") {
   ModelBuilder b(4);
   const int a = b.add_body("a", 2.0, Eigen::Vector3d(0.1, 0.2, 0.3).asDiagonal(), {0, 1},
                            make_pose([](const auto& q, const auto& t) {
@@ -43,10 +43,13 @@ TEST_CASE("evaluate and update_kinematics allocate nothing") {
   const double* M = ws.M.valuePtr();
   const double* h = ws.h.data();
 
+  const Eigen::VectorXd qdd = Eigen::Vector4d(-0.5, 0.7, 0.2, -0.9);
+  Eigen::VectorXd r(4);
   const long before = railvib::testing::allocations.load();
   for (int i = 0; i < 100; ++i) {
     evaluate(model, ws, q, qd, 1e-3 * i);
     update_kinematics(model, ws, q, qd, 1e-3 * i);
+    residual(model, ws, q, qd, qdd, 1e-3 * i, r);
   }
   CHECK(railvib::testing::allocations.load() - before == 0);
   {

@@ -59,6 +59,25 @@ TEST_CASE("heavy symmetric top: M and h equal Lagrange's equations by hand") {
   CHECK((ws.g - g_ref).norm() < 1e-12);
 }
 
+TEST_CASE("heavy symmetric top: residual() is Lagrange's M q̈ + h − g without forming M") {
+  const Top top;
+  const Model model = top.model();
+  Workspace ws(model);
+  const Eigen::Vector3d q(0.4, 0.7, -1.2), qd(1.3, -0.8, 5.0), qdd(-2.1, 0.6, 3.3);
+  const double A = top.A(), C = top.C, s = std::sin(q[1]), c = std::cos(q[1]);
+  const double psid = qd[0], thd = qd[1];
+  const double w3 = qd[2] + psid * c;
+  Eigen::Matrix3d M_ref;
+  M_ref << A * s * s + C * c * c, 0, C * c, 0, A, 0, C * c, 0, C;
+  const Eigen::Vector3d h_ref(2 * A * psid * thd * s * c - C * c * psid * thd * s - C * w3 * thd * s,
+                              -A * psid * psid * s * c + C * w3 * psid * s, -C * psid * thd * s);
+  const Eigen::Vector3d g_ref(0, top.m * kG * top.l * s, 0);
+  Eigen::VectorXd r(3);
+  residual(model, ws, q, qd, qdd, 0.0, r);
+  // O(1) quantities from a few dozen operations: round-off only.
+  CHECK((r - (M_ref * qdd + h_ref - g_ref)).norm() < 1e-12);
+}
+
 TEST_CASE("heavy symmetric top: steady precession satisfies the equations with q̈ = 0") {
   const Top top;
   const Model model = top.model();

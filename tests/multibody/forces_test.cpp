@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <limits>
 
 #include <Eigen/Dense>
 
@@ -107,6 +108,26 @@ TEST_CASE("dampers and gyroscopic terms: C is the derivative of h − g with res
     const Eigen::VectorXd rm = ws.h - ws.g;
     CHECK((C.col(j) - (rp - rm) / (2 * h)).norm() < 1e-7 * (1 + C.col(j).norm()));
   }
+}
+
+TEST_CASE("residual() equals M q̈ + h − g of evaluate() for free 3-D bodies on springs and dampers") {
+  // Two ways to the same equations (body-by-body inverse dynamics against
+  // the assembled eq. 7): they differ only in the order of the sums.
+  const Model model = two_bodies_with_springs();
+  Workspace ws(model);
+  Eigen::VectorXd q(12), qd(12), qdd(12), r(12);
+  for (int j = 0; j < 12; ++j) {
+    q[j] = 0.3 * std::sin(1.7 * j + 0.2);
+    qd[j] = 0.8 * std::cos(0.9 * j);
+    qdd[j] = 2.0 * std::sin(2.3 * j - 0.4);
+  }
+  evaluate(model, ws, q, qd, 0.0);
+  const Eigen::VectorXd expected = ws.M * qdd + ws.h - ws.g;
+  residual(model, ws, q, qd, qdd, 0.0, r);
+  // Terms of up to 1.4 kN (springs) from some hundred operations each,
+  // summed in another order: within 64 units of round-off of the largest.
+  const double scale = expected.lpNorm<Eigen::Infinity>();
+  CHECK((r - expected).lpNorm<Eigen::Infinity>() <= 64 * std::numeric_limits<double>::epsilon() * scale);
 }
 
 TEST_CASE("point forces and user forces do virtual work through the point's velocity") {

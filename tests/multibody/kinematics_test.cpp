@@ -163,3 +163,38 @@ TEST_CASE("eq. 13 bogie: automatic velocity equals the hand-derived one") {
     CHECK((to_eigen(ws.partial_angular_velocity(m, 0, k)) - th[k]).norm() < tol);
   }
 }
+
+TEST_CASE("a bare T_disp pose is known to translate only, and its kinematics are the general path's") {
+  // The same rheonomic translation written bare (the kernel's translation
+  // path) and as a product with a zero rotation (the general path).
+  auto bare = make_pose([](const auto& q, const auto& t) { return T_disp(2.0 * t + q[1], -q[0], q[0] * q[1]); });
+  auto general = make_pose([](const auto& q, const auto& t) {
+    return T_disp(2.0 * t + q[1], -q[0], q[0] * q[1]) * T_rot_y(0.0);
+  });
+  CHECK(bare->translation_only());
+  CHECK_FALSE(general->translation_only());
+  CHECK_FALSE(chain_pose()->translation_only());
+  auto model_with = [](std::shared_ptr<const PoseFunction> pose) {
+    ModelBuilder b(2);
+    b.add_body("mass", 3.0, Eigen::Matrix3d::Zero(), {0, 1}, std::move(pose));
+    return std::move(b).build();
+  };
+  const Model a = model_with(bare), b = model_with(general);
+  CHECK(a.body(0).translation_only);
+  CHECK_FALSE(b.body(0).translation_only);
+  Workspace wa(a), wb(b);
+  const Eigen::Vector2d q(0.3, -0.7), qd(1.1, 0.4);
+  update_kinematics(a, wa, q, qd, 0.25);
+  update_kinematics(b, wb, q, qd, 0.25);
+  const auto &x = wa.body(0), &y = wb.body(0);
+  // Identical arithmetic on the origin; the rotation is exactly I either way.
+  CHECK((to_eigen(x.e) - to_eigen(y.e)).norm() == 0);
+  CHECK((to_eigen(x.v) - to_eigen(y.v)).norm() == 0);
+  CHECK((to_eigen(x.a_bias) - to_eigen(y.a_bias)).norm() == 0);
+  CHECK((to_eigen(x.R) - Eigen::Matrix3d::Identity()).norm() == 0);
+  CHECK(to_eigen(y.omega).norm() == 0);
+  for (int k = 0; k < 2; ++k) {
+    CHECK((to_eigen(wa.partial_velocity(a, 0, k)) - to_eigen(wb.partial_velocity(b, 0, k))).norm() == 0);
+    CHECK(to_eigen(wa.partial_angular_velocity(a, 0, k)).norm() == 0);
+  }
+}

@@ -287,9 +287,7 @@ class ContactStageSolverImpl final : public StageSolver {
         vehicle_rows_.residual(nullptr, dq_.data(), dvel_.data(), da_.data(), rv_.data());
         rv_ = r_last_ - rv_;
       } else {
-        multibody::evaluate(sys_.vehicle().mb, ws_, q.head(nv_), v.head(nv_), s.t);
-        rv_.noalias() = ws_.M * a.head(nv_);
-        rv_ += ws_.h - ws_.g;
+        multibody::residual(sys_.vehicle().mb, ws_, q.head(nv_), v.head(nv_), a.head(nv_), s.t, rv_);
         r_last_ = rv_;
         q_last_ = q.head(nv_);
         v_last_ = v.head(nv_);

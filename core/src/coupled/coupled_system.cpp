@@ -114,9 +114,7 @@ double CoupledSystem::contact_force(int w, double t, const Eigen::VectorXd& q) c
 void CoupledSystem::residual(double t, const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd,
                              Eigen::VectorXd& r) {
   // The kernel takes Eigen::Ref: the vehicle segments are passed without a copy.
-  multibody::evaluate(vehicle_->mb, ws_, q.head(nv_), qd.head(nv_), t);
-  r.head(nv_).noalias() = ws_.M * qdd.head(nv_);
-  r.head(nv_) += ws_.h - ws_.g;
+  multibody::residual(vehicle_->mb, ws_, q.head(nv_), qd.head(nv_), qdd.head(nv_), t, r.head(nv_));
   auto rt = r.segment(nv_, nt_);
   rt.noalias() = track_->M() * qdd.segment(nv_, nt_);
   rt.noalias() += track_->C() * qd.segment(nv_, nt_);

@@ -37,17 +37,26 @@ void body_kinematics(const Body& b, State<S>& st, BodyState<S>& out) {
   tj.v = S(st.t);
   tj.du = S(1.0);
   const Transform<J> T = b.pose->evaluate(LocalCoordinates<J>(qj.data(), n), tj);
-
+  const auto off = static_cast<std::size_t>(b.partial_offset);
+  for (int r = 0; r < 3; ++r) {
+    out.e[r] = T.e[r].v;
+    out.v[r] = T.e[r].du;
+    out.a_bias[r] = T.e[r].duu;
+  }
+  if (b.translation_only) {
+    out.R = Mat3<S>::identity();
+    out.omega = out.alpha_bias = Vec3<S>{};
+    for (std::size_t k = 0; k < static_cast<std::size_t>(n); ++k) {
+      st.d[off + k] = {T.e[0].g[k], T.e[1].g[k], T.e[2].g[k]};
+      st.theta[off + k] = {};
+    }
+    return;
+  }
   Mat3<S> R, Rd, Rdd;
   for (std::size_t i = 0; i < 9; ++i) {
     R.m[i] = T.R.m[i].v;
     Rd.m[i] = T.R.m[i].du;
     Rdd.m[i] = T.R.m[i].duu;
-  }
-  for (int r = 0; r < 3; ++r) {
-    out.e[r] = T.e[r].v;
-    out.v[r] = T.e[r].du;
-    out.a_bias[r] = T.e[r].duu;
   }
   out.R = R;
   // A body that only translates (a bouncing wheelset) has a constant R: its
@@ -60,7 +69,6 @@ void body_kinematics(const Body& b, State<S>& st, BodyState<S>& out) {
   }
   out.omega = rotates ? axial_of_product(Rd, R) : Vec3<S>{};
   out.alpha_bias = rotates ? axial_of_product(Rdd, R) : Vec3<S>{};
-  const auto off = static_cast<std::size_t>(b.partial_offset);
   for (int k = 0; k < n; ++k) {
     const auto kk = static_cast<std::size_t>(k);
     st.d[off + kk] = {T.e[0].g[kk], T.e[1].g[kk], T.e[2].g[kk]};
@@ -96,18 +104,34 @@ void kinematics(const Model& model, State<S>& st) {
   }
 }
 
-/// Stretch s and its rate of a spring-damper in the current state.
+/// A spring-damper's end: its arm R·p from G (zero on the ground), the point
+/// in frame 0 and its velocity; the arm serves the moment as well.
 template <class S>
-void spring_state(const SpringDamper& sp, const ForceContext<S>& ctx, S& s, S& sd, Vec3<S>& u) {
-  const Vec3<S> pa = ctx.point(sp.body_a, sp.point_a);
-  const Vec3<S> pb = ctx.point(sp.body_b, sp.point_b);
-  const Vec3<S> dv = ctx.point_velocity(sp.body_b, sp.point_b) - ctx.point_velocity(sp.body_a, sp.point_a);
+struct SpringEnd {
+  Vec3<S> arm, p, v;
+};
+template <class S>
+SpringEnd<S> spring_end(const Model& model, const ForceContext<S>& ctx, int body, const Vec3<double>& local) {
+  if (body == kGround) return {{}, convert_vec<S>(local), {}};
+  const BodyState<S>& b = ctx.body(body);
+  if (model.body(body).translation_only) {  // R = I, ω = 0
+    const Vec3<S> arm = convert_vec<S>(local);
+    return {arm, arm + b.e, b.v};
+  }
+  const Vec3<S> arm = b.R * convert_vec<S>(local);
+  return {arm, arm + b.e, b.v + cross(b.omega, arm)};
+}
+
+/// Stretch s and its rate of a spring-damper between its ends a and b.
+template <class S>
+void spring_state(const SpringDamper& sp, const SpringEnd<S>& a, const SpringEnd<S>& b, S& s, S& sd, Vec3<S>& u) {
+  const Vec3<S> dv = b.v - a.v;
   if (sp.kind == SpringDamper::Kind::directional) {
     u = convert_vec<S>(sp.direction);
-    s = dot(u, pb - pa) - sp.rest_length_m;
+    s = dot(u, b.p - a.p) - sp.rest_length_m;
   } else {
     using std::sqrt;
-    const Vec3<S> dp = pb - pa;
+    const Vec3<S> dp = b.p - a.p;
     const S L = sqrt(dot(dp, dp));
     u = dp * (1.0 / L);
     s = L - sp.rest_length_m;
@@ -127,13 +151,14 @@ void apply_forces(const Model& model, State<S>& st, const std::vector<Eigen::Vec
     }
   }
   for (const SpringDamper& sp : model.springs()) {
+    const SpringEnd<S> a = spring_end(model, ctx, sp.body_a, sp.point_a), b = spring_end(model, ctx, sp.body_b, sp.point_b);
     S s, sd;
     Vec3<S> u;
-    spring_state(sp, ctx, s, sd, u);
+    spring_state(sp, a, b, s, sd, u);
     const S f = sp.stiffness_n_m * s + sp.damping_ns_m * sd;  // tension > 0
     const Vec3<S> fb = u * (-f);
-    ctx.add_force(sp.body_b, sp.point_b, fb);
-    ctx.add_force(sp.body_a, sp.point_a, -fb);
+    ctx.add_force_with_arm(sp.body_b, b.arm, fb);
+    ctx.add_force_with_arm(sp.body_a, a.arm, -fb);
   }
   const auto& slots = model.point_forces();
   for (std::size_t k = 0; k < slots.size(); ++k) {
@@ -183,6 +208,45 @@ void assemble(const Model& model, State<S>& st, double* mass) {
   }
 }
 
+/// r = M q̈ + h − g body by body (eq. 3 with the accelerations given):
+/// a_i = ā_i + Σ_k d^{i,k} q̈_k and ω̇_i = ᾱ_i + Σ_k θ^{i,k} q̈_k, and the
+/// inertia moment by Euler's equations in the body frame,
+/// Φ_Gi ω̇ + ω × Φ_Gi ω = R (I ω̇_b + ω_b × I ω_b) with x_b = Rᵀ x.
+void project_residual(const Model& model, const State<double>& st, const double* qdd, double* r) {
+  std::fill(r, r + model.dofs(), 0.0);
+  const auto to_body = [](const Mat3<double>& R, const Vec3<double>& x) {
+    return Vec3<double>{R(0, 0) * x.x + R(1, 0) * x.y + R(2, 0) * x.z, R(0, 1) * x.x + R(1, 1) * x.y + R(2, 1) * x.z,
+                        R(0, 2) * x.x + R(1, 2) * x.y + R(2, 2) * x.z};
+  };
+  for (int i = 0; i < model.body_count(); ++i) {
+    const Body& b = model.body(i);
+    const auto ii = static_cast<std::size_t>(i);
+    const BodyState<double>& bs = st.bodies[ii];
+    const std::size_t n = b.coordinates.size();
+    const auto off = static_cast<std::size_t>(b.partial_offset);
+    Vec3<double> a = bs.a_bias, alpha = bs.alpha_bias;
+    if (b.translation_only) {  // θ = 0: the moments do no virtual work
+      for (std::size_t k = 0; k < n; ++k) a += st.d[off + k] * qdd[b.coordinates[k]];
+      const Vec3<double> f_lin = a * b.mass_kg - st.force[ii];
+      for (std::size_t k = 0; k < n; ++k) r[b.coordinates[k]] += dot(st.d[off + k], f_lin);
+      continue;
+    }
+    for (std::size_t k = 0; k < n; ++k) {
+      const double qk = qdd[b.coordinates[k]];
+      a += st.d[off + k] * qk;
+      alpha += st.theta[off + k] * qk;
+    }
+    const Vec3<double> f_lin = a * b.mass_kg - st.force[ii];
+    Vec3<double> f_ang = -st.torque[ii];
+    if (b.has_inertia) {
+      const Vec3<double> wb = to_body(bs.R, bs.omega), ab = to_body(bs.R, alpha);
+      f_ang += bs.R * (b.inertia_kg_m2 * ab + cross(wb, b.inertia_kg_m2 * wb));
+    }
+    for (std::size_t k = 0; k < n; ++k)
+      r[b.coordinates[k]] += dot(st.d[off + k], f_lin) + dot(st.theta[off + k], f_ang);
+  }
+}
+
 void load(State<double>& st, const Vector& q, const Vector& qd, double t) {
   RAILVIB_ASSERT(q.size() == static_cast<Eigen::Index>(st.q.size()) && qd.size() == q.size(),
                  "q and q̇ must have the model's size");
@@ -207,6 +271,14 @@ void evaluate(const Model& model, Workspace& ws, const Vector& q, const Vector& 
   assemble(model, ws.state, mass);
   std::copy(ws.state.h.begin(), ws.state.h.end(), ws.h.data());
   std::copy(ws.state.g.begin(), ws.state.g.end(), ws.g.data());
+}
+
+void residual(const Model& model, Workspace& ws, const Vector& q, const Vector& qd, const Vector& qdd, double t,
+              Eigen::Ref<Eigen::VectorXd> r) {
+  RAILVIB_ASSERT(qdd.size() == q.size() && r.size() == q.size(), "q̈ and r must have the model's size");
+  update_kinematics(model, ws, q, qd, t);
+  apply_forces(model, ws.state, ws.point_force_n);
+  project_residual(model, ws.state, qdd.data(), r.data());
 }
 
 void tangent(const Model& model, Workspace& ws, const Vector& q, const Vector& qd, double t,
@@ -252,7 +324,7 @@ double potential_energy(const Model& model, Workspace& ws) {
   for (const SpringDamper& sp : model.springs()) {
     double s = 0, sd = 0;
     Vec3<double> u;
-    spring_state(sp, ctx, s, sd, u);
+    spring_state(sp, spring_end(model, ctx, sp.body_a, sp.point_a), spring_end(model, ctx, sp.body_b, sp.point_b), s, sd, u);
     V += 0.5 * sp.stiffness_n_m * s * s;
   }
   for (const auto& f : model.forces()) V += f->potential_energy(ctx);

@@ -102,6 +102,7 @@ Model ModelBuilder::build() && {
       }
     }
     b.partial_offset = offset;
+    b.translation_only = b.pose->translation_only();
     b.has_inertia = false;
     for (double v : b.inertia_kg_m2.m) b.has_inertia = b.has_inertia || v != 0;
     offset += n;

@@ -27,6 +27,14 @@ void update_kinematics(const Model& model, Workspace& ws, const Vector& q, const
 /// M, h, g into ws.M, ws.h, ws.g (and the kinematics). No allocation.
 void evaluate(const Model& model, Workspace& ws, const Vector& q, const Vector& qd, double t);
 
+/// The residual r = M(q) q̈ + h(q, q̇, t) − g(q, q̇, t) into r (and the
+/// kinematics into ws.state), body by body without forming M: each body's
+/// accelerations from q̈ enter eq. 3 directly, as Pinocchio's RNEA does
+/// beside its CRBA. What an implicit integrator needs at every iteration;
+/// about a third cheaper than evaluate() and M q̈. No allocation.
+void residual(const Model& model, Workspace& ws, const Vector& q, const Vector& qd, const Vector& qdd, double t,
+              Eigen::Ref<Eigen::VectorXd> r);
+
 /// Tangent of the residual r = M q̈ + h − g at q̈ = 0 (exact, by a second
 /// forward-mode pass per column): K = ∂(h − g)/∂q, C = ∂(h − g)/∂q̇, dense n×n.
 /// The omitted ∂(M q̈)/∂q vanishes at rest, which is where the vehicle is

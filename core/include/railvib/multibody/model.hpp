@@ -30,6 +30,7 @@ struct Body {
   // Derived by the builder:
   int jet_size = 1;        ///< smallest supported Jet size >= coordinates.size()
   bool has_inertia = true; ///< false for a point mass (Φ_Gi = 0)
+  bool translation_only = false;  ///< pose is a bare T_disp: R = I, no angular terms
   int partial_offset = 0;  ///< where this body's d, θ start in the workspace
   std::vector<int> mass_slots;  ///< k*n_i + l -> index into M.valuePtr()
 };

@@ -52,6 +52,10 @@ class LocalCoordinates {
 class PoseFunction {
  public:
   virtual ~PoseFunction() = default;
+  /// True when the pose is a bare T_disp(…): its rotation is the identity for
+  /// every q and t, so the kernel skips every angular term of the body. A
+  /// fact of the expression's type, never guessed from values.
+  [[nodiscard]] virtual bool translation_only() const noexcept { return false; }
 #define RAILVIB_MB_POSE_DECL(S, N) \
   virtual Transform<Jet<S, N>> evaluate(const LocalCoordinates<Jet<S, N>>& q, const Jet<S, N>& t) const = 0;
   RAILVIB_MB_FOR_EACH_JET(RAILVIB_MB_POSE_DECL)
@@ -73,10 +77,22 @@ Transform<J> as_transform(const R& r) {
 }
 }  // namespace detail
 
+namespace detail {
+template <class T>
+struct is_disp : std::false_type {};
+template <class X, class Y, class Z>
+struct is_disp<Disp<X, Y, Z>> : std::true_type {};
+}  // namespace detail
+
 template <class F>
 class LambdaPose final : public PoseFunction {
  public:
   explicit LambdaPose(F f) : f_(std::move(f)) {}
+  [[nodiscard]] bool translation_only() const noexcept override {
+    using J = Jet<double, 1>;
+    return detail::is_disp<std::decay_t<decltype(std::declval<const F&>()(std::declval<const LocalCoordinates<J>&>(),
+                                                                           std::declval<const J&>()))>>::value;
+  }
 #define RAILVIB_MB_POSE_IMPL(S, N)                                                                         \
   Transform<Jet<S, N>> evaluate(const LocalCoordinates<Jet<S, N>>& q, const Jet<S, N>& t) const override { \
     return detail::as_transform<Jet<S, N>>(f_(q, t));                                                      \
