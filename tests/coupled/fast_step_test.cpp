@@ -10,10 +10,12 @@
 #include <cmath>
 
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include <railvib/coupled/simulation.hpp>
 #include <railvib/study/study.hpp>
+#include <railvib/irregularity/irregularity_config.hpp>
 
 #include "support/cli_runner.hpp"
 
@@ -116,4 +118,36 @@ TEST_CASE("A stage that does not converge names the time and the DOF", "[coupled
   // Either a wheelset's contact or a named DOF of vehicle or track.
   CHECK_THAT(fast, Contains("wheelset") || Contains("vehicle"));
   CHECK_THAT(assembled, Contains("vehicle") || Contains("rail") || Contains("sleeper"));
+}
+
+TEST_CASE("A NaN reaching the structured step is named with its time, its DOF and a hint", "[coupled][fast]") {
+  const Study study = parse_study(slurp_file(kPowerCar), kPowerCar, {});
+  const auto& v = *study.vehicle;
+  vehicle::VehicleModelOptions options;
+  options.speed_m_s = v.speed_m_s;
+  coupled::CoupledSystem system(std::make_shared<const vehicle::VehicleModel>(build_vehicle_model(v.composition, v.model, options)),
+                                std::make_shared<const track::TrackModel>(study.require_track(), study.require_foundation()),
+                                irregularity::make_rail_profile(*study.irregularity, -200, 100), v.hertz_constant_n_m1_5,
+                                v.speed_m_s, 5.0);
+  auto error_after_poisoning = [&](int dof) {
+    IntegratorState s{0.0, Eigen::VectorXd::Zero(system.size()), Eigen::VectorXd::Zero(system.size()),
+                      Eigen::VectorXd::Zero(system.size())};
+    for (int w = 0; w < system.wheelsets(); ++w) s.q[system.wheel_dof(w)] = system.surface_height(w, 0.0) - 1e-5;
+    coupled::solve_static_equilibrium(system, 0.0, s.q);
+    const auto stepper = study.plugin_loader().make_integrator("newmark", study.simulation->integrator_parameters);
+    stepper->initialize(system, s, 1e-4);
+    std::string why;
+    REQUIRE(stepper->step(system, s, 1.0, why));
+    s.q[dof] = std::numeric_limits<double>::quiet_NaN();
+    CHECK_FALSE(stepper->step(system, s, 1.0, why));
+    return why;
+  };
+  // In the vehicle: its residual, at a named vehicle DOF.
+  const std::string vehicle = error_after_poisoning(0);
+  CHECK_THAT(vehicle, Contains("non-finite residual at t = ") && Contains("vehicle ") && Contains("reduce dt"));
+  CHECK_THAT(vehicle, Contains("from a non-finite state of " + system.dof_name(0)));
+  // In the track far from the wheels: the track's state, at a named DOF.
+  const std::string track = error_after_poisoning(system.size() - 1);
+  CHECK_THAT(track, Contains("non-finite") && Contains("t = ") && Contains(" at ") && Contains("reduce dt"));
+  CHECK_THAT(track, Contains("from a non-finite state of " + system.dof_name(system.size() - 1)));
 }

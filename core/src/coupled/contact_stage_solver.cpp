@@ -43,6 +43,9 @@ namespace {
 // sixteenth of the unit round-off of the entries kept).
 constexpr double kInverseCutoff = 0x1p-56;
 
+constexpr const char* kNonFiniteHint =
+    " (NaN or Inf: reduce dt, and check the stiffness, damping and mass values of the vehicle, track and foundation)";
+
 // y = f − (M a + C v + K q) for constant sparse M, C, K: the diagonals at
 // least an eighth full stored densely (streaming loops across the rows,
 // which the compiler vectorises: a dense entry costs a quarter of a vector
@@ -308,7 +311,14 @@ class ContactStageSolverImpl final : public StageSolver {
       const double residual = rv_.lpNorm<Eigen::Infinity>();
       if (!std::isfinite(residual) || !std::isfinite(mismatch)) {
         std::ostringstream m;
-        m << "non-finite residual at t = " << s.t << " s (the model produced NaN or Inf)";
+        m << "non-finite residual at t = " << s.t << " s at ";
+        int bad = 0;
+        while (bad < nv_ && std::isfinite(rv_[bad])) ++bad;
+        int wheel = 0;
+        while (wheel < nw_ - 1 && std::isfinite(hertz(penetration(wheel, q)) - n_[wheel])) ++wheel;
+        if (bad < nv_) m << sys_.dof_name(bad);
+        else m << "the contact of wheelset " << wheel;
+        m << origin(s) << kNonFiniteHint;
         why = m.str();
         return false;
       }
@@ -372,6 +382,17 @@ class ContactStageSolverImpl final : public StageSolver {
     double surface = 0;         ///< irregularity (and defects) under the wheel [m]
     int dof_min = 0, dof_max = 0;  ///< smallest and largest of the element's DOFs
   };
+
+  // Where a NaN or Inf came in, when the stage's own inputs (the state of
+  // the step before) already hold one: the solves spread it everywhere.
+  std::string origin(const ImplicitStage& s) const {
+    for (const Eigen::VectorXd* in : {s.q_hat, s.v_hat, s.a_hat}) {
+      if (in == nullptr) continue;
+      for (Eigen::Index i = 0; i < in->size(); ++i)
+        if (!std::isfinite((*in)[i])) return ", from a non-finite state of " + sys_.dof_name(static_cast<int>(i)) + " before the step";
+    }
+    return "";
+  }
 
   static bool increments_at_round_off(double step, double previous) {
     // As the assembled solver: at the last bits, or no longer halving deep
@@ -598,7 +619,9 @@ class ContactStageSolverImpl final : public StageSolver {
     x.head(nv_) = xv_;
     if (!finite_) {
       std::ostringstream m;
-      m << "non-finite track state at t = " << s.t << " s";
+      int bad = 0;
+      while (bad < nt_ && std::isfinite(xt_[bad])) ++bad;
+      m << "non-finite track state at t = " << s.t << " s at " << sys_.dof_name(nv_ + bad) << origin(s) << kNonFiniteHint;
       why = m.str();
       return false;
     }
