@@ -5,6 +5,8 @@
 
 #include <railvib/core/error.hpp>
 
+#include "../numeric/cpu_features.hpp"
+
 namespace railvib::coupled {
 
 bool BandedLdlt::compute(const Eigen::SparseMatrix<double>& a) {
@@ -70,9 +72,7 @@ bool BandedLdlt::factorize() {
       u_[static_cast<std::size_t>(i) * p + k - 1] = l_[static_cast<std::size_t>(i + k) * p + k - 1];
   head_ = std::min(p, n_);
   pair_rows();
-#if defined(__x86_64__) && defined(__GNUC__)
-  fma_ = __builtin_cpu_supports("fma");
-#endif
+  fma_ = numeric::cpu_has_fma();
   return true;
 }
 
@@ -200,11 +200,7 @@ void BandedLdlt::pair_rows() {
 
 void BandedLdlt::solve_plain(double* x) const { RAILVIB_BANDED_SWEEPS(false) }
 
-#if defined(__x86_64__) && defined(__GNUC__)
-__attribute__((target("fma"))) void BandedLdlt::solve_fma(double* x) const { RAILVIB_BANDED_SWEEPS(true) }
-#else
-void BandedLdlt::solve_fma(double* x) const { RAILVIB_BANDED_SWEEPS(false) }
-#endif
+RAILVIB_TARGET("fma") void BandedLdlt::solve_fma(double* x) const { RAILVIB_BANDED_SWEEPS(true) }
 #undef RAILVIB_BANDED_SWEEPS
 
 void BandedLdlt::solve_in_place(double* x) const {

@@ -23,6 +23,7 @@
 #include "contact_stage_solver.hpp"
 
 #include "../numeric/all_finite.hpp"
+#include "../numeric/cpu_features.hpp"
 
 #include <algorithm>
 #include <array>
@@ -103,9 +104,7 @@ class ConstantOperator {
     fill(M, m_, ms_);
     fill(C, c_, cs_);
     fill(K, k_, ks_);
-#if defined(__x86_64__) && defined(__GNUC__)
-    avx2_ = __builtin_cpu_supports("avx2");
-#endif
+    avx2_ = numeric::cpu_has_avx2();
   }
 
   /// y = f − (M a + C v + K q); f and a may be null (zero).
@@ -147,16 +146,10 @@ class ConstantOperator {
   void diagonals(const double* f, const double* q, const double* v, const double* a, double* y) const {
     diagonal_loops(f, q, v, a, y);
   }
-#if defined(__x86_64__) && defined(__GNUC__)
-  __attribute__((target("avx2"))) void diagonals_avx2(const double* f, const double* q, const double* v, const double* a,
-                                                      double* y) const {
+  RAILVIB_TARGET("avx2") void diagonals_avx2(const double* f, const double* q, const double* v, const double* a,
+                                             double* y) const {
     diagonal_loops(f, q, v, a, y);
   }
-#else
-  void diagonals_avx2(const double* f, const double* q, const double* v, const double* a, double* y) const {
-    diagonal_loops(f, q, v, a, y);
-  }
-#endif
 
   int n_ = 0;
   bool avx2_ = false;
@@ -181,20 +174,12 @@ class ConstantOperator {
 void rows4_default(double* y, const std::array<const double*, 4>& z, const std::array<double, 4>& f, int lo, int hi) {
   rows4_loop(y, z[0], z[1], z[2], z[3], f, lo, hi);
 }
-#if defined(__x86_64__) && defined(__GNUC__)
-__attribute__((target("avx2"))) void rows4_avx2(double* y, const std::array<const double*, 4>& z,
-                                                const std::array<double, 4>& f, int lo, int hi) {
+RAILVIB_TARGET("avx2") void rows4_avx2(double* y, const std::array<const double*, 4>& z, const std::array<double, 4>& f,
+                                       int lo, int hi) {
   rows4_loop(y, z[0], z[1], z[2], z[3], f, lo, hi);
 }
-const bool kHaveAvx2 = __builtin_cpu_supports("avx2");
-#else
-void rows4_avx2(double* y, const std::array<const double*, 4>& z, const std::array<double, 4>& f, int lo, int hi) {
-  rows4_loop(y, z[0], z[1], z[2], z[3], f, lo, hi);
-}
-const bool kHaveAvx2 = false;
-#endif
 void subtract_rows4(double* y, const std::array<const double*, 4>& z, const std::array<double, 4>& f, int lo, int hi) {
-  if (kHaveAvx2) rows4_avx2(y, z, f, lo, hi);
+  if (numeric::cpu_has_avx2()) rows4_avx2(y, z, f, lo, hi);
   else rows4_default(y, z, f, lo, hi);
 }
 

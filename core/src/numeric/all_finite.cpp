@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "cpu_features.hpp"
+
 namespace railvib::numeric {
 namespace {
 
@@ -25,18 +27,12 @@ using Lanes = double __attribute__((vector_size(32)));
 }
 
 bool sum_is_finite_default(const double* p, std::size_t n) { return sum_is_finite(p, n); }
-#if defined(__x86_64__) && defined(__GNUC__)
-__attribute__((target("avx2"))) bool sum_is_finite_avx2(const double* p, std::size_t n) { return sum_is_finite(p, n); }
-const bool kAvx2 = __builtin_cpu_supports("avx2");
-#else
-bool sum_is_finite_avx2(const double* p, std::size_t n) { return sum_is_finite(p, n); }
-const bool kAvx2 = false;
-#endif
+RAILVIB_TARGET("avx2") bool sum_is_finite_avx2(const double* p, std::size_t n) { return sum_is_finite(p, n); }
 
 }  // namespace
 
 bool all_finite(const double* x, std::size_t n) {
-  if (kAvx2 ? sum_is_finite_avx2(x, n) : sum_is_finite_default(x, n)) return true;
+  if (cpu_has_avx2() ? sum_is_finite_avx2(x, n) : sum_is_finite_default(x, n)) return true;
   for (std::size_t i = 0; i < n; ++i)
     if (!std::isfinite(x[i])) return false;
   return true;
