@@ -25,13 +25,14 @@ int run_freefield(int argc, char** argv) {
   po::positional_options_description positional;
   StudyArgs args;
   std::filesystem::path forces_file, axles_file;
-  bool synthetic = false, abaqus = false;
+  bool synthetic = false, abaqus = false, rigid_subgrade = false;
   double speed_kmh = 300, dt = 1e-3, duration = 0;
   propagation::FreeFieldOptions ff;
   add_study_options(options, positional, args, "freefield-out");
   options.add_options()
     ("forces", po::value<std::filesystem::path>(&forces_file), "ground_forces.csv (time_s, sleeper_<index>; N, positive downward)")
-    ("synthetic", po::bool_switch(&synthetic), "use a quasi-static moving-load passage instead of --forces")
+    ("synthetic", po::bool_switch(&synthetic), "use a quasi-static moving-load passage (the track's static influence line on its foundation) instead of --forces")
+    ("rigid-subgrade", po::bool_switch(&rigid_subgrade), "with --synthetic: the influence line of the track on a rigid subgrade instead of on the study's foundation (docs/soil.md)")
     ("axles", po::value<std::filesystem::path>(&axles_file), "with --synthetic: static_loads.csv of `railvib vehicle` (default: a Thalys-like train)")
     ("speed-kmh", po::value<double>(&speed_kmh)->default_value(300), "with --synthetic: train speed")
     ("dt", po::value<double>(&dt)->default_value(1e-3), "with --synthetic: time step [s]")
@@ -59,11 +60,21 @@ int run_freefield(int argc, char** argv) {
   soil::GroundForces forces;
   if (synthetic) {
     if (!(speed_kmh > 0) || !(dt > 0)) throw po::error("--speed-kmh and --dt must be > 0");
-    std::shared_ptr<const Foundation> foundation = study.require_foundation();
-    std::string why;
-    if (!foundation->supports_time_domain(&why)) {
-      std::cerr << "railvib freefield: note: static influence line on a rigid subgrade (the study's foundation has no static stiffness)\n";
+    // The influence line is static: a foundation that only has a dynamic
+    // stiffness gives its static limit (track::static_deflections); one with
+    // neither has no static answer, and a rigid subgrade in its place changes
+    // the result, so it is only taken when asked for (docs/soil.md).
+    std::shared_ptr<const Foundation> foundation;
+    if (rigid_subgrade) {
       foundation = study.plugin_loader().make_foundation("winkler", Parameters("foundation", {}));
+    } else {
+      foundation = study.require_foundation();
+      std::string why;
+      if (!foundation->supports_time_domain(&why) && !foundation->has_dynamic_stiffness()) {
+        throw InputError(study.foundation->where, "foundation.model",
+                         "\"" + study.foundation->model + "\" has no static stiffness for the quasi-static passage of --synthetic (" + why +
+                             "); give --rigid-subgrade to put the track on a rigid subgrade instead, a different answer");
+      }
     }
     const track::TrackModel model(tc, foundation);
     const auto axles = axles_file.empty() ? track::thalys_like_axles() : track::read_axles(axles_file);

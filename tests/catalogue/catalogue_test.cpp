@@ -78,7 +78,9 @@ TEST_CASE("Every input of the bad-input catalogue is refused cleanly, naming fil
     }
     write(dir / file, text);
     const std::string args = replace_all(c["args"].value_or(std::string()), "{file}", file);
-    const std::string cmd = "cd '" + dir.string() + "' && '" + RAILVIB_CLI + "' " + args + " -o out >stdout.txt 2>stderr.txt";
+    // test_plugins = true: the host's test plugins (tests/plugins) are on RAILVIB_PLUGIN_PATH.
+    const std::string env = c["test_plugins"].value_or(false) ? std::string("RAILVIB_PLUGIN_PATH='") + RAILVIB_TEST_PLUGIN_DIR + "' " : "";
+    const std::string cmd = "cd '" + dir.string() + "' && " + env + "'" + RAILVIB_CLI + "' " + args + " -o out >stdout.txt 2>stderr.txt";
     const int status = std::system(cmd.c_str());
     const std::string err = slurp(dir / "stderr.txt");
     INFO("railvib " << args << "\nstderr: " << err);

@@ -8,8 +8,9 @@ railvib_add_plugin(test_plugin_misnamed NAME misnamed SOURCES misnamed.cpp NO_IN
 railvib_add_plugin(test_plugin_null_object NAME null-object SOURCES null_object.cpp NO_INSTALL)
 railvib_add_plugin(test_plugin_nan_integrator NAME nan-integrator SOURCES nan_integrator.cpp NO_INSTALL)
 railvib_add_plugin(test_plugin_other_build NAME other-build SOURCES other_build.cpp NO_INSTALL)
+railvib_add_plugin(test_plugin_frequency_only NAME frequency-only SOURCES frequency_only.cpp NO_INSTALL)
 set(RAILVIB_TEST_PLUGINS test_plugin_other_build test_plugin_wrong_abi test_plugin_throws test_plugin_unnamed test_plugin_mislabelled
-  test_plugin_misnamed test_plugin_null_object test_plugin_nan_integrator)
+  test_plugin_misnamed test_plugin_null_object test_plugin_nan_integrator test_plugin_frequency_only)
 # One source, one breach each (broken_foundation.cpp).
 set(breach 0)
 foreach(name IN ITEMS asymmetric nan-triplet out-of-range bad-dof)

@@ -107,6 +107,47 @@ TEST_CASE("Static deflection under a unit load equals the receptance at 0 Hz", "
   CHECK(20 * std::log10(u[force]) == Approx(-158).margin(3));
 }
 
+namespace {
+
+// A foundation that exists only in the frequency domain, as the exact layered
+// soil: one massless DOF under each sleeper, no constant K, and a dynamic
+// stiffness Z(ω) = (k + iωc)·I on those DOFs.
+class DynamicOnlyWinkler final : public Foundation {
+ public:
+  DynamicOnlyWinkler(double k, double c) : k_(k), c_(c) {}
+  int dofs_per_sleeper() const override { return 1; }
+  void assemble(const FoundationSite&, Triplets&, Triplets&, Triplets&) const override {}
+  bool has_dynamic_stiffness() const override { return true; }
+  void add_dynamic_stiffness(double omega, const FoundationSite& site, Eigen::MatrixXcd& z) const override {
+    for (int s = 0; s < site.sleepers; ++s) z(s, s) += Complex(k_, omega * c_);
+  }
+  bool supports_time_domain(std::string*) const override { return false; }
+
+ private:
+  double k_, c_;
+};
+
+}  // namespace
+
+TEST_CASE("Static deflection on a frequency-domain-only foundation takes its static limit", "[track][receptance]") {
+  // Z(0) = k·I on a massless DOF is the Winkler spring k (with a massless
+  // foundation DOF): the two tracks are the same static system, assembled two
+  // ways (a constant K triplet, a dense Z block); its damping plays no part.
+  auto c = testing::mevergnies_track();
+  c.transition_sleepers = 0;  // Z carries no support scale here
+  const double k = 60e6, damping = 80e3;
+  const track::TrackModel winkler(c, testing::make_foundation("winkler", testing::params({{"k", k}})));
+  const track::TrackModel dynamic(c, std::make_shared<DynamicOnlyWinkler>(k, damping));
+  const int force = winkler.rail_dof_above(winkler.central_sleeper());
+  const std::vector<int> loads = {force, winkler.rail_dof_above(winkler.central_sleeper() + 1)};
+  const Eigen::MatrixXd expected = track::static_deflections(winkler, loads);
+  const Eigen::MatrixXd u = track::static_deflections(dynamic, loads);
+  REQUIRE(u.rows() == expected.rows());
+  // Same matrix, same DOF numbering, one LU each: round-off only.
+  CHECK((u - expected).norm() <= 1e-10 * expected.norm());
+  CHECK(track::static_deflection(dynamic, force)[force] == Approx(expected(force, 0)).epsilon(1e-12));
+}
+
 TEST_CASE("Cross receptance is reciprocal", "[track][receptance]") {
   // Maxwell–Betti: M, C, K are symmetric, so H_ij = H_ji at every frequency.
   const track::TrackModel model(testing::mevergnies_track(), testing::make_foundation("clm", testing::mevergnies_clm()));

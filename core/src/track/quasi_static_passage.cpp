@@ -53,9 +53,11 @@ soil::GroundForces synthetic_ground_forces(const TrackModel& track, const std::v
   // the rail node j element lengths after the central sleeper.
   std::vector<std::vector<double>> g(static_cast<std::size_t>(epb), std::vector<double>(static_cast<std::size_t>(n)));
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(track.dofs());
+  std::vector<int> loaded;
+  for (int j = 0; j < epb; ++j) loaded.push_back(track.rail_w_dof(track.rail_node_above(c) + j));
+  const Eigen::MatrixXd unit = static_deflections(track, loaded);
   for (int j = 0; j < epb; ++j) {
-    const int dof = track.rail_w_dof(track.rail_node_above(c) + j);
-    const Eigen::VectorXd q = -static_deflection(track, dof);
+    const Eigen::VectorXd q = -unit.col(j);
     for (int s = 0; s < n; ++s) g[static_cast<std::size_t>(j)][static_cast<std::size_t>(s)] = track.ground_force(s, q, zero);
   }
   auto node_value = [&](long i, int s) {

@@ -151,14 +151,28 @@ Receptance track_receptance(const TrackModel& t, const std::vector<double>& f_hz
   return r;
 }
 
-Eigen::VectorXd static_deflection(const TrackModel& t, int force_dof) {
+Eigen::MatrixXd static_deflections(const TrackModel& t, const std::vector<int>& force_dofs) {
   Eigen::SparseMatrix<double> K = t.K();
+  if (t.foundation().has_dynamic_stiffness()) {
+    if (t.foundation().dofs_per_sleeper() <= 0) throw PluginError("the foundation has a dynamic stiffness but no DOF under the sleepers to put it on");
+    const int n = t.sleepers();
+    Eigen::MatrixXcd z = Eigen::MatrixXcd::Zero(n, n);
+    t.foundation().add_dynamic_stiffness(0.0, t.site(), z);
+    Triplets dense;
+    for (int a = 0; a < n; ++a)
+      for (int b = 0; b < n; ++b) dense.emplace_back(t.foundation_dof(a, 0), t.foundation_dof(b, 0), z(a, b).real());
+    Eigen::SparseMatrix<double> z0(t.dofs(), t.dofs());
+    z0.setFromTriplets(dense.begin(), dense.end());
+    K += z0;
+  }
   K.makeCompressed();
   Eigen::KLU<Eigen::SparseMatrix<double>> lu(K);
   if (lu.info() != Eigen::Success) throw NumericalError("static deflection: the track stiffness matrix is singular");
-  Eigen::VectorXd f = Eigen::VectorXd::Zero(t.dofs());
-  f[force_dof] = 1.0;
+  Eigen::MatrixXd f = Eigen::MatrixXd::Zero(t.dofs(), static_cast<Eigen::Index>(force_dofs.size()));
+  for (std::size_t j = 0; j < force_dofs.size(); ++j) f(force_dofs[j], static_cast<Eigen::Index>(j)) = 1.0;
   return lu.solve(f);
 }
+
+Eigen::VectorXd static_deflection(const TrackModel& t, int force_dof) { return static_deflections(t, {force_dof}).col(0); }
 
 }  // namespace railvib::track

@@ -1,7 +1,8 @@
 #pragma once
 // A quasi-static passage: moving axle loads spread over the sleepers by the
 // track's static influence line (ground force under every sleeper for a unit
-// load above the central one, from the very K of the TrackModel; translation
+// load above the central one, from the very K of the TrackModel plus the
+// static limit of a foundation's dynamic stiffness, if any; translation
 // invariance is assumed, exact away from the transition zones). A quick
 // stand-in for a coupled run, e.g. to exercise the free field.
 #include <filesystem>

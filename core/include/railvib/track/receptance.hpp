@@ -31,7 +31,14 @@ struct Receptance {
 [[nodiscard]] Receptance track_receptance(const TrackModel& track, const std::vector<double>& frequency_hz,
                                           int threads = 0);
 
-/// Static deflection K u = F e_j for a unit force (real sparse LU), for checks.
+/// Static deflections (K + Re Z_f(0)) u = F e_j for a unit force at each of
+/// `force_dofs` (one column each; one real sparse LU). A foundation with a
+/// dynamic stiffness (e.g. the exact layered soil, which has no constant K)
+/// contributes its static limit, add_dynamic_stiffness at ω = 0: its real
+/// part, as a load moving far below the soil's wave speeds sees it.
+[[nodiscard]] Eigen::MatrixXd static_deflections(const TrackModel& track, const std::vector<int>& force_dofs);
+
+/// One column of static_deflections.
 [[nodiscard]] Eigen::VectorXd static_deflection(const TrackModel& track, int force_dof);
 
 }  // namespace railvib::track
