@@ -7,9 +7,11 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <railvib/analysis/time_series.hpp>
+#include <railvib/campaign/plan.hpp>
 #include <railvib/irregularity/rail_profile.hpp>
 #include <railvib/soil/ground_forces.hpp>
 #include <railvib/study/sections.hpp>
@@ -25,9 +27,12 @@ namespace {
 constexpr const char* kStudyName = "/nonexistent-railvib-fuzz/study.toml";
 constexpr const char* kCompositionName = "/nonexistent-railvib-fuzz/composition.toml";
 
-// Every InputError about an input file must say which file (DESIGN §2).
-void expect_names_file(const InputError& e, const std::string& file) {
-  if (std::string(e.what()).find(file) == std::string::npos) {
+// Every InputError about an input file must say which file (DESIGN §2); a
+// bad --set value names its option instead (`--set key: …`).
+void expect_names_file(const InputError& e, const std::string& file, bool overrides = false) {
+  const std::string what = e.what();
+  if (overrides && what.rfind("--set ", 0) == 0) return;
+  if (what.find(file) == std::string::npos) {
     std::fprintf(stderr, "railvib fuzz: InputError does not name the file %s: %s\n", file.c_str(), e.what());
     std::abort();
   }
@@ -62,7 +67,51 @@ std::vector<std::string> header_columns(const std::string& text) {
   return names;
 }
 
+// A private folder per process: one subfolder per example, its files linked,
+// and the fuzzed campaign written into thalys-mevergnies/ (the folder of the
+// paper's A, B and C studies).
+const std::filesystem::path& campaign_file() {
+  static const std::filesystem::path file = [] {
+    namespace fs = std::filesystem;
+    const fs::path dir = fs::temp_directory_path() / ("railvib-fuzz-campaign-" + std::to_string(::getpid()));
+    for (const auto& example : fs::directory_iterator(RAILVIB_FUZZ_EXAMPLES_DIR)) {
+      if (!example.is_directory()) continue;
+      const fs::path sub = dir / example.path().filename();
+      fs::create_directories(sub);
+      for (const auto& f : fs::directory_iterator(example.path())) {
+        std::error_code ec;  // already linked by an earlier run of this process id
+        fs::create_symlink(f.path(), sub / f.path().filename(), ec);
+      }
+    }
+    return dir / "thalys-mevergnies" / "fuzz-campaign.toml";
+  }();
+  return file;
+}
+
 }  // namespace
+
+int campaign_entry(const std::uint8_t* data, std::size_t size) {
+  std::string text(reinterpret_cast<const char*>(data), size);
+  std::vector<std::string> overrides;
+  constexpr std::string_view kSet = "--set ";
+  while (text.compare(0, kSet.size(), kSet) == 0) {
+    const auto end = text.find('\n');
+    overrides.push_back(text.substr(kSet.size(), end == std::string::npos ? std::string::npos : end - kSet.size()));
+    text.erase(0, end == std::string::npos ? text.size() : end + 1);
+  }
+  const auto& file = campaign_file();
+  {
+    std::ofstream out(file, std::ios::binary | std::ios::trunc);
+    out << text;
+    if (!out) std::abort();  // the harness, not the reader, failed
+  }
+  try {
+    (void)campaign::read_plan(file, overrides);
+  } catch (const InputError& e) {
+    expect_names_file(e, file.string(), true);
+  }
+  return 0;
+}
 
 int study_entry(const std::uint8_t* data, std::size_t size) {
   try {

@@ -26,6 +26,15 @@ int composition_entry(const std::uint8_t* data, std::size_t size);
 /// rest of the bytes is the file.
 int csv_entry(const std::uint8_t* data, std::size_t size);
 
+/// A campaign file (`railvib study FILE [--set key=value]...`) through
+/// campaign::read_plan: the file, its [[configuration]] tables, [sweep] and
+/// the override parser behind --set. Leading lines `--set key=value` are the
+/// command line's overrides; the rest is the file, written next to the
+/// studies of examples/ (a folder per example, linked), so that `file =
+/// "A.toml"` and `file = "../thalys-mevergnies/A.toml"` name real studies.
+/// The file must be named by the error, or the override (`--set key`).
+int campaign_entry(const std::uint8_t* data, std::size_t size);
+
 /// The selector byte of csv_entry for each reader.
 enum class CsvReader : std::uint8_t { analyze = 0, ground_forces = 1, profile = 2 };
 

@@ -1,12 +1,13 @@
 #!/usr/bin/env bash
-# Seeds the fuzz corpus: fuzz/make-corpus.sh DIR fills DIR/{study,composition,csv}
-# with the study and composition files of examples/, the hand-written seeds of
+# Seeds the fuzz corpus: fuzz/make-corpus.sh DIR fills DIR/{study,composition,csv,campaign}
+# with the study and composition files of examples/ (a study file, campaign or
+# plain, also seeds campaign), the hand-written seeds of
 # fuzz/seeds/ and the kept crashing inputs of fuzz/regressions/. Only copies
 # small text files (libFuzzer's own -max_len bounds the inputs it makes).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 out=${1:?usage: fuzz/make-corpus.sh DIR}
-mkdir -p "$out"/{study,composition,csv}
+mkdir -p "$out"/{study,composition,csv,campaign}
 copy() {  # copy FILE TARGET: named after its path so that examples do not collide
   local name
   name=$(realpath --relative-to="$root" "$1" | tr '/' '_')
@@ -14,11 +15,11 @@ copy() {  # copy FILE TARGET: named after its path so that examples do not colli
   return 0
 }
 for f in "$root"/examples/*/*.toml; do
-  if grep -q '^\[\[bogie_types\]\]' "$f"; then copy "$f" composition; else copy "$f" study; fi
+  if grep -q '^\[\[bogie_types\]\]' "$f"; then copy "$f" composition; else copy "$f" study; copy "$f" campaign; fi
 done
-for target in study composition csv; do
+for target in study composition csv campaign; do
   for f in "$root"/fuzz/seeds/$target/* "$root"/fuzz/regressions/$target/*; do
     [ -f "$f" ] && copy "$f" "$target"
   done
 done
-echo "corpus: $(ls "$out/study" | wc -l) study, $(ls "$out/composition" | wc -l) composition, $(ls "$out/csv" | wc -l) csv seeds in $out"
+echo "corpus: $(ls "$out/study" | wc -l) study, $(ls "$out/composition" | wc -l) composition, $(ls "$out/csv" | wc -l) csv, $(ls "$out/campaign" | wc -l) campaign seeds in $out"

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets of the readers in build-fuzz/ (clang-16, ASan +
 # UBSan) and runs one (docs/fuzzing.md):
-#   scripts/fuzz.sh TARGET [SECONDS]     TARGET: study, composition or csv; default 600 s
+#   scripts/fuzz.sh TARGET [SECONDS]     TARGET: study, composition, csv or campaign; default 600 s
 # One job, one worker, nice 10 (the machine is shared). The corpus grows in
 # build-fuzz/corpus/TARGET (seeded by fuzz/make-corpus.sh); a crashing input
 # lands in build-fuzz/findings/TARGET/ — keep it under fuzz/regressions/TARGET/
@@ -9,9 +9,9 @@
 # to build-fuzz/logs/TARGET-<date>.log.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
-target=${1:?usage: scripts/fuzz.sh study|composition|csv [SECONDS]}
+target=${1:?usage: scripts/fuzz.sh study|composition|csv|campaign [SECONDS]}
 seconds=${2:-600}
-case "$target" in study|composition|csv) ;; *) echo "unknown target '$target' (study, composition, csv)" >&2; exit 2 ;; esac
+case "$target" in study|composition|csv|campaign) ;; *) echo "unknown target '$target' (study, composition, csv, campaign)" >&2; exit 2 ;; esac
 build=${RAILVIB_FUZZ_BUILD_DIR:-$root/build-fuzz}
 cxx=${CXX_FUZZ:-clang++-16}
 launcher=()

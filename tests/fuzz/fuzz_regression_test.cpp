@@ -39,7 +39,8 @@ std::vector<fs::path> files_in(const fs::path& dir) {
 }
 
 // The inputs of one target, as fuzz/make-corpus.sh gathers them (examples:
-// a file with [[bogie_types]] is a composition, any other a study).
+// a file with [[bogie_types]] is a composition, any other a study and a
+// campaign).
 std::vector<fs::path> inputs(const std::string& target) {
   const fs::path root = RAILVIB_SOURCE_DIR;
   std::vector<fs::path> all;
@@ -48,7 +49,7 @@ std::vector<fs::path> inputs(const std::string& target) {
       for (const auto& f : files_in(dir.path())) {
         if (f.extension() != ".toml") continue;
         const bool composition = slurp(f).find("\n[[bogie_types]]") != std::string::npos;
-        if (composition == (target == "composition")) all.push_back(f);
+        if (composition == (target == "composition")) all.push_back(f);  // study and campaign alike
       }
     }
   }
@@ -81,6 +82,10 @@ TEST_CASE("fuzz_composition inputs: accepted, or refused with an InputError nami
 
 TEST_CASE("fuzz_csv inputs: accepted, or refused with an InputError naming the file", "[fuzz]") {
   replay("csv", railvib::fuzz::csv_entry);
+}
+
+TEST_CASE("fuzz_campaign inputs: accepted, or refused with an InputError naming the file or the --set option", "[fuzz]") {
+  replay("campaign", railvib::fuzz::campaign_entry);
 }
 
 TEST_CASE("A measured profile whose smallest spacing would resample it far finer than its rows is refused", "[fuzz]") {

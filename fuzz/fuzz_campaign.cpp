@@ -1,0 +1,6 @@
+// libFuzzer target: railvib::fuzz::campaign_entry (fuzz/entries.hpp, docs/fuzzing.md).
+#include "entries.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  return railvib::fuzz::campaign_entry(data, size);
+}
