@@ -103,12 +103,17 @@ TEST_CASE("[soil] input errors name the file, line and key") {
     const auto a = t.find("layers = ["), b = t.find("]\n[foundation]");
     return t.replace(a, b + 1 - a, layers);
   };
-  CHECK_THROWS_WITH(railvib::parse_study(with_layers("layers = [ { thickness = -1, E = 1e8, nu = 0.3, rho = 1800 }, { E = 1e8, nu = 0.3, rho = 1800 } ]"), "s.toml"),
+  CHECK_THROWS_WITH(railvib::parse_study(with_layers("layers = [ { thickness = -1, E = 1e8, nu = 0.3, rho = 1800, damping = 0.02 }, { E = 1e8, nu = 0.3, rho = 1800, damping = 0.02 } ]"), "s.toml"),
                     Catch::Contains("s.toml:") && Catch::Contains("soil.layers") && Catch::Contains("thickness must be > 0"));
-  CHECK_THROWS_WITH(railvib::parse_study(with_layers("layers = [ { E = 1e8, nu = 0.5, rho = 1800 } ]"), "s.toml"),
+  CHECK_THROWS_WITH(railvib::parse_study(with_layers("layers = [ { E = 1e8, nu = 0.5, rho = 1800, damping = 0.02 } ]"), "s.toml"),
                     Catch::Contains("nu") && Catch::Contains("0.5"));
-  CHECK_THROWS_WITH(railvib::parse_study(with_layers("layers = [ { thickness = 2.0, E = 1e8, nu = 0.3, rho = 1800 } ]"), "s.toml"),
+  CHECK_THROWS_WITH(railvib::parse_study(with_layers("layers = [ { thickness = 2.0, E = 1e8, nu = 0.3, rho = 1800, damping = 0.02 } ]"), "s.toml"),
                     Catch::Contains("half-space"));
+  // No default damping: the message names the layer and the key, with why.
+  CHECK_THROWS_WITH(railvib::parse_study(with_layers("layers = [ { thickness = 2.0, E = 1e8, nu = 0.3, rho = 1800, damping = 0.02 }, { E = 1e8, nu = 0.3, rho = 1800 } ]"), "s.toml"),
+                    Catch::Contains("s.toml:") && Catch::Contains("soil.layers[1].damping: missing") && Catch::Contains("rings"));
+  CHECK_THROWS_WITH(railvib::parse_study(with_layers("layers = [ { E = 1e8, nu = 0.3, rho = 1800, damping = 0.0 } ]"), "s.toml"),
+                    Catch::Contains("s.toml:") && Catch::Contains("soil.layers[0].damping: must be > 0") && Catch::Contains("Rayleigh pole"));
   std::string t = study_text("model = \"winkler\"");
   t.insert(t.find("[foundation]"), "receivers = [0.0, 9.0]\n");
   CHECK_THROWS_WITH(railvib::parse_study(t, "s.toml"), Catch::Contains("soil.receivers") && Catch::Contains("> 0"));

@@ -1,5 +1,7 @@
 #include <railvib/study/sections.hpp>
 
+#include <string>
+
 #include "validated.hpp"
 
 namespace railvib::study {
@@ -48,7 +50,15 @@ SoilConfig read_soil(const Table& t) {
     l.E_pa = lt.number("E");
     l.nu = lt.number("nu");
     l.rho_kg_m3 = lt.number("rho");
-    l.damping = lt.number_or("damping", 0.0);
+    // No default, and no zero: an undamped layer rings without end at its
+    // resonances, and the wavenumber integration needs the Rayleigh pole off
+    // the real axis (docs/study-file.md, docs/soil.md).
+    constexpr const char* kDampingWhy =
+        "every soil dissipates (typically 0.02 to 0.05; 1e-3 already works); an undamped layer rings without end at its "
+        "resonances and puts the Rayleigh pole on the wavenumber integration's path";
+    if (!lt.has("damping")) lt.fail("damping", std::string("missing: give the layer's hysteretic damping ratio: ") + kDampingWhy);
+    l.damping = lt.number("damping");
+    if (l.damping == 0) lt.fail("damping", std::string("must be > 0: ") + kDampingWhy);
     lt.finish();
     c.layers.push_back(l);
   }
