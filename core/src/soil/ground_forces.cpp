@@ -1,6 +1,9 @@
 #include <railvib/soil/ground_forces.hpp>
 
+#include <charconv>
 #include <cmath>
+#include <map>
+#include <string>
 
 #include <railvib/core/error.hpp>
 #include <railvib/io/csv.hpp>
@@ -28,19 +31,28 @@ GroundForces read_ground_forces(const std::filesystem::path& file) {
       throw InputError({file.string(), static_cast<int>(i + 2), 1}, "time_s", "the time step must be uniform (row " + std::to_string(i + 2) + ")");
     }
   }
+  std::map<int, std::string> seen;  // sleeper index -> the column that gave it
+  bool time_seen = false;
   for (std::size_t c = 0; c < t.names.size(); ++c) {
     const auto& name = t.names[c];
-    if (name == "time_s") continue;
-    if (name.rfind("sleeper_", 0) != 0) throw InputError(where, name, "unexpected column (expected sleeper_<index>)");
-    int index = -1;
-    try {
-      std::size_t used = 0;
-      index = std::stoi(name.substr(8), &used);
-      if (used != name.size() - 8) index = -1;
-    } catch (const std::exception&) {
-      index = -1;
+    if (name == "time_s") {
+      if (time_seen) throw InputError(where, name, "a second time_s column");
+      time_seen = true;
+      continue;
     }
-    if (index < 0) throw InputError(where, name, "bad sleeper index");
+    if (name.rfind("sleeper_", 0) != 0) throw InputError(where, name, "unexpected column (expected sleeper_<index>)");
+    // Decimal digits only: stoi would also read "+3" or " 3" as sleeper 3.
+    const std::string digits = name.substr(8);
+    int index = -1;
+    const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), index);
+    if (digits.empty() || digits.find_first_not_of("0123456789") != std::string::npos || ec != std::errc() ||
+        end != digits.data() + digits.size()) {
+      throw InputError(where, name, "bad sleeper index (expected sleeper_<index>, index 0, 1, 2, ...)");
+    }
+    // Two columns for one sleeper would be summed as two sleepers' loads, or one dropped.
+    if (const auto [it, fresh] = seen.emplace(index, name); !fresh) {
+      throw InputError(where, name, "a second column for sleeper " + std::to_string(index) + " (after " + it->second + ")");
+    }
     f.sleeper.push_back(index);
     f.force_n.push_back(t.columns[c]);
   }
