@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <fstream>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <sstream>
 #include <numbers>
@@ -81,6 +82,7 @@ void FreeFieldModel::size_grids() {
     throw InputError("FreeFieldModel", "needs at least two uniform samples (a time step > 0)");
   }
   if (sleepers_.empty()) throw InputError("FreeFieldModel.sleepers", "no sleepers");
+  check_window_holds_arrival();
   const std::size_t N = samples_;
   const double dt = dt_;
   f_max_ = std::min(options_.f_max_hz, 0.5 / dt);
@@ -92,6 +94,23 @@ void FreeFieldModel::size_grids() {
   Lc_ = even_fast_size(2 * (M_ + 1));
   Lf_ = q_ * Lc_;
   K_ = static_cast<std::size_t>(std::floor(f_max_ / df_));
+}
+
+void FreeFieldModel::check_window_holds_arrival() const {
+  // The slowest wave the soil carries is the Rayleigh wave of its softest
+  // layer (non-dispersive in a half-space of it; 10 Hz stands for any ω).
+  double c_r = std::numeric_limits<double>::infinity();
+  for (const auto& l : site_.layers) c_r = std::min(c_r, 2 * kPi * 10.0 / soil::rayleigh_wavenumber(l, 2 * kPi * 10.0));
+  const double r = *std::max_element(site_.receivers_m.begin(), site_.receivers_m.end());
+  const double arrival = r / c_r;
+  if (arrival > options_.impulse_s) {
+    std::ostringstream m;
+    m.precision(3);
+    m << "the impulse-response window T_h = " << options_.impulse_s << " s (--impulse-duration) ends before the Rayleigh wave of the "
+      << "slowest layer (c_R = " << c_r << " m/s) reaches the receiver at " << r << " m (" << arrival
+      << " s): its response would fold onto the record's start. Give at least twice the arrival, " << 2 * arrival << " s";
+    throw InputError("FreeFieldOptions.impulse_s", m.str());
+  }
 }
 
 void FreeFieldModel::compute_transfer_functions() {

@@ -142,3 +142,38 @@ TEST_CASE("A free-field site and options given in code name their bad field", "[
   CHECK(key(kSite, {.f_max_hz = 0}) == "FreeFieldOptions.f_max_hz");
   CHECK(key(kSite, {.tolerance = 0.5}) == "FreeFieldOptions.tolerance");
 }
+
+TEST_CASE("The default impulse-response window T_h = 2 s truncates the free field by less than its 1 % accuracy",
+          "[propagation]") {
+  // The window enters twice: the record is padded by T_h, and the soil is
+  // sampled every Δf_c ≤ 1/T_h, which folds whatever of the impulse response
+  // lasts longer than 1/Δf_c back onto its start. Against a window three
+  // times longer, on the layered Mévergnies soil of the paper (Table 3,
+  // β = 0.025: its layers ring longest at their resonances), a broadband
+  // pulse must give the same velocity within the free field's stated
+  // accuracy, 1 % of the peak (the harmonic test above), at 3 m, where the
+  // static part of the response is largest, and at 25 m.
+  const std::vector<railvib::soil::Layer> table3 = {
+      {2.7, 129e6, 0.3, 1600, 0.025}, {3.9, 227e6, 0.3, 2000, 0.025}, {0, 659e6, 0.3, 2000, 0.025}};
+  const pg::Site site{table3, {}, 0.6, 10, {3.0, 25.0}};
+  auto early_pulse = [](double t) {
+    const double t0 = 0.5, len = 0.02;  // 20 ms Hann pulse: flat to ~30 Hz
+    return t < t0 || t > t0 + len ? 0.0 : 1e4 * std::pow(std::sin(kPi * (t - t0) / len), 2);
+  };
+  railvib::soil::GroundForces g = forces(tone);
+  for (std::size_t i = 0; i < kSamples; ++i) g.force_n[1][i] = early_pulse(g.time_s[i]);
+  pg::FreeFieldOptions longer = kOptions;
+  longer.impulse_s = 3 * pg::FreeFieldOptions{}.impulse_s;
+  const auto v = pg::free_field_velocity(g, site, kOptions).velocity_m_s;
+  const auto ref = pg::free_field_velocity(g, site, longer).velocity_m_s;
+  for (std::size_t j = 0; j < site.receivers_m.size(); ++j) {
+    double peak = 0, diff = 0;
+    for (std::size_t i = 0; i < kSamples; ++i) {
+      peak = std::max(peak, std::abs(ref[j][i]));
+      diff = std::max(diff, std::abs(v[j][i] - ref[j][i]));
+    }
+    INFO("receiver " << site.receivers_m[j] << " m: max |v(2 s) - v(6 s)| = " << diff / peak * 100 << " % of the peak");
+    REQUIRE(peak > 0);
+    CHECK(diff < 0.01 * peak);  // measured: 0.05 % at 3 m, 0.01 % at 25 m (0.04 % and 0.01 % with β = 0.002)
+  }
+}

@@ -52,7 +52,11 @@ struct Site {
 
 struct FreeFieldOptions {
   double f_max_hz = 250;    ///< highest frequency (capped at Nyquist)
-  double impulse_s = 2.0;   ///< T_h: assumed length of the soil's impulse response
+  /// T_h: assumed length of the soil's impulse response. 2 s truncates the
+  /// free field by < 0.12 % of its peak at 3-25 m on the paper's soil (docs/soil.md);
+  /// a site whose farthest receiver the slowest Rayleigh wave reaches later
+  /// than T_h is refused.
+  double impulse_s = 2.0;
   double tolerance = 1e-4;  ///< wavenumber-integration tolerance
   int threads = 0;          ///< ≤ 0: hardware concurrency
 
@@ -112,6 +116,8 @@ class FreeFieldModel {
   bool from_cache_ = false;
 
   void size_grids();
+  /// InputError when the farthest receiver's Rayleigh arrival is later than T_h.
+  void check_window_holds_arrival() const;
   void compute_transfer_functions();
   bool read_cache(const std::filesystem::path& file);
   void write_cache(const std::filesystem::path& file) const;
