@@ -119,7 +119,8 @@ TEST_CASE("The [irregularity] section is checked", "[irregularity]") {
   using Catch::Matchers::Contains;
   CHECK_THROWS_WITH(read("kind = \"fra\"\nfra_class = 7\n"), Contains("s.toml:3:1: irregularity.fra_class: must be an FRA track class 1..6"));
   CHECK_THROWS_WITH(read("kind = \"wavy\"\n"), Contains("irregularity.kind: must be"));
-  CHECK_THROWS_WITH(read("kind = \"fra\"\nwavelength_min = 10\nwavelength_max = 5\n"), Contains("must be greater than wavelength_min"));
+  CHECK_THROWS_WITH(read("kind = \"fra\"\nfra_class = 6\nwavelength_min = 10\nwavelength_max = 5\n"), Contains("must be greater than wavelength_min"));
+  CHECK_THROWS_WITH(read("kind = \"fra\"\nseed = 2\n"), Contains("s.toml:") && Contains("irregularity.fra_class: missing") && Contains("amplitude"));
   CHECK_THROWS_WITH(read("kind = \"profile\"\nfile = \"nope.csv\"\n"), Contains("irregularity.file: no such file"));
   CHECK_THROWS_WITH(read("defects = [{ x = 5.0, length = -1, amplitude = 0 }]\n"), Contains("length: must be > 0"));
 }

@@ -43,6 +43,11 @@ IrregularityConfig read_irregularity(const Table& t, const Document& doc) {
 
   // Every key is read and checked whatever the kind, so that switching a
   // study between kinds (e.g. --set irregularity.kind=none) keeps it valid.
+  // No default class for a random rail: the class is its amplitude (the
+  // PSD of class 5 is 6 times class 6's, class 4 16 times), the answer itself.
+  if (c.kind == IrregularityConfig::Kind::fra && !t.has("fra_class")) {
+    t.fail("fra_class", "missing: kind = \"fra\" needs the FRA track class (1..6), which sets the irregularity amplitude");
+  }
   c.fra_class = static_cast<int>(std::clamp<std::int64_t>(t.integer_or("fra_class", 6), -1, 7));
   c.wavelength_min_m = t.number_or("wavelength_min", c.wavelength_min_m);
   c.wavelength_max_m = t.number_or("wavelength_max", c.wavelength_max_m);
