@@ -106,7 +106,7 @@ TEST_CASE("A slow vehicle loads the track quasi-statically", "[coupled]") {
 
 TEST_CASE("The same study and seed give the same numbers", "[coupled]") {
   const std::vector<std::string> o = {"simulation.start_x=10.0", "simulation.duration=0.3", "vehicle.speed_kmh=300",
-                                      "simulation.dt=2e-4", "simulation.output_dt=2e-3", "irregularity.kind=fra",
+                                      "simulation.dt=2e-4", "simulation.output_dt=2e-3", "irregularity.kind=fra", "irregularity.fra_class=6",
                                       "irregularity.seed=4"};
   auto text = study_text("[irregularity]\nkind = \"none\"\n");
   const auto a = coupled::simulate(parse_study(text, "s.toml", o));
