@@ -9,6 +9,10 @@ namespace railvib::study {
 
 namespace {
 
+// No default: an undamped pad or ballast leaves the track's resonances to
+// the foundation's damping alone and changes every peak near them.
+constexpr const char* kDampingWhy = "no default, since without it the track resonances are damped by the foundation alone (write 0 to mean it)";
+
 int saturated(std::int64_t v) { return static_cast<int>(std::clamp<std::int64_t>(v, INT_MIN, INT_MAX)); }
 
 const detail::FieldKeys kTrackKeys{
@@ -58,7 +62,8 @@ track::TrackConfig read_track(const Table& t) {
 
   const auto pad = t.table("railpad");
   c.railpad.k_n_m = pad.number("k");
-  c.railpad.c_ns_m = pad.number_or("c", 0);
+  if (!pad.has("c")) pad.fail("c", std::string("missing: give the pad's viscous damping in N s/m (one rail seat): ") + kDampingWhy);
+  c.railpad.c_ns_m = pad.number("c");
   pad.finish();
 
   const auto sl = t.table("sleeper");
@@ -82,7 +87,8 @@ track::TrackConfig read_track(const Table& t) {
 
   const auto b = t.table("ballast");
   c.ballast.k_n_m = b.number("k");
-  c.ballast.c_ns_m = b.number_or("c", 0);
+  if (!b.has("c")) b.fail("c", std::string("missing: give the ballast's viscous damping in N s/m (per sleeper): ") + kDampingWhy);
+  c.ballast.c_ns_m = b.number("c");
   b.finish();
 
   t.finish();
