@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <cstdio>
 #include <cstring>
+#include <condition_variable>
 #include <deque>
 #include <exception>
 #include <mutex>
@@ -21,10 +22,13 @@ namespace railvib::campaign::mpi {
 
 namespace {
 
-constexpr int kTagRequest = 1;  // worker → root: [u64 case or kNone][record]
+constexpr int kTagRequest = 1;  // worker → root: u64 case it starts (kNone: none yet); give me one more
 constexpr int kTagGrant = 2;    // root → worker: u64 case or kNone (stop)
+constexpr int kTagRecord = 3;   // worker → root: [u64 case][its record]
 constexpr std::uint64_t kNone = ~std::uint64_t{0};
-constexpr auto kIdle = std::chrono::milliseconds(1);
+constexpr auto kIdle = std::chrono::milliseconds(1);       // the barriers' sleep
+constexpr auto kPoll = std::chrono::milliseconds(20);      // rank 0: every worker has its next case in hand
+constexpr auto kPollTail = std::chrono::milliseconds(1);   // rank 0: a worker waits for an answer
 using Clock = std::chrono::steady_clock;
 
 void check(int rc, const char* what) {
@@ -72,115 +76,184 @@ class MpiDistributor final : public CaseDistributor {
   void run(const std::vector<std::size_t>& todo, const std::function<void()>& first,
            const std::function<std::string(std::size_t)>& work,
            const std::function<void(std::size_t, std::string&&)>& gather) override {
-    if (rank_ == 0) dispatch(todo, first, work, gather);
-    else serve(work);
+    if (size_ == 1) {
+      // One rank: no one to answer, so no dispatcher; the cases in order on
+      // this thread, exactly as a serial run on one thread.
+      first();
+      const auto t0 = Clock::now();
+      for (std::size_t i : todo) gather(i, work(i));
+      if (std::getenv("RAILVIB_MPI_STATS"))
+        std::fprintf(stderr, "railvib mpi: rank 0: %zu cases, %.6f s computing; no other ranks\n", todo.size(),
+                     std::chrono::duration<double>(Clock::now() - t0).count());
+    } else if (rank_ == 0) {
+      dispatch(todo, first, work, gather);
+    } else {
+      serve(work);
+    }
   }
 
  private:
-  // A worker: ask, run, send the record with the next request, until told to stop.
+  // A worker: ask for a case; then, as each case starts, ask for the next
+  // one (rank 0 has the whole case to answer, so the grant is in hand when
+  // the case ends) and send the case's record when it ends; until "stop".
   void serve(const std::function<std::string(std::size_t)>& work) {
     // RAILVIB_MPI_STATS: each worker prints its cases and its time in MPI
     // (sending records, waiting for a grant) at the end (benchmarks/mpi_throughput.sh).
     double in_mpi_s = 0, working_s = 0;
     std::size_t cases = 0, bytes = 0;
-    std::string message(sizeof kNone, '\0');
-    std::memcpy(message.data(), &kNone, sizeof kNone);
-    for (;;) {
+    auto timed = [&](auto&& f) {
       const auto t0 = Clock::now();
-      // Blocking calls: rank 0 answers within its polling interval, so a
-      // worker busy-waits at most about a millisecond per case.
-      check(MPI_Send(message.data(), static_cast<int>(message.size()), MPI_BYTE, 0, kTagRequest, MPI_COMM_WORLD), "MPI_Send");
-      bytes += message.size();
+      f();
+      in_mpi_s += std::chrono::duration<double>(Clock::now() - t0).count();
+    };
+    std::uint64_t current = kNone;
+    timed([&] {
+      check(MPI_Send(&kNone, 1, MPI_UINT64_T, 0, kTagRequest, MPI_COMM_WORLD), "MPI_Send");
+      check(MPI_Recv(&current, 1, MPI_UINT64_T, 0, kTagGrant, MPI_COMM_WORLD, MPI_STATUS_IGNORE), "MPI_Recv");
+    });
+    std::string message;
+    while (current != kNone) {
       std::uint64_t next = kNone;
-      check(MPI_Recv(&next, 1, MPI_UINT64_T, 0, kTagGrant, MPI_COMM_WORLD, MPI_STATUS_IGNORE), "MPI_Recv");
-      const auto t1 = Clock::now();
-      in_mpi_s += std::chrono::duration<double>(t1 - t0).count();
-      if (next == kNone) break;
-      const std::string record = work(static_cast<std::size_t>(next));
-      working_s += std::chrono::duration<double>(Clock::now() - t1).count();
+      MPI_Request ask[2];
+      timed([&] {
+        check(MPI_Isend(&current, 1, MPI_UINT64_T, 0, kTagRequest, MPI_COMM_WORLD, &ask[0]), "MPI_Isend");
+        check(MPI_Irecv(&next, 1, MPI_UINT64_T, 0, kTagGrant, MPI_COMM_WORLD, &ask[1]), "MPI_Irecv");
+      });
+      const auto t0 = Clock::now();
+      const std::string record = work(static_cast<std::size_t>(current));
+      working_s += std::chrono::duration<double>(Clock::now() - t0).count();
       ++cases;
-      if (record.size() > static_cast<std::size_t>(INT32_MAX) - sizeof next) throw NumericalError("MPI: a case record over 2 GB");
-      message.resize(sizeof next);
-      std::memcpy(message.data(), &next, sizeof next);
+      if (record.size() > static_cast<std::size_t>(INT32_MAX) - sizeof current) throw NumericalError("MPI: a case record over 2 GB");
+      message.resize(sizeof current);
+      std::memcpy(message.data(), &current, sizeof current);
       message += record;
+      timed([&] {
+        check(MPI_Send(message.data(), static_cast<int>(message.size()), MPI_BYTE, 0, kTagRecord, MPI_COMM_WORLD), "MPI_Send");
+        check(MPI_Waitall(2, ask, MPI_STATUSES_IGNORE), "MPI_Waitall");
+      });
+      bytes += message.size() + sizeof current;
+      current = next;
     }
     if (std::getenv("RAILVIB_MPI_STATS"))
       std::fprintf(stderr, "railvib mpi: rank %d: %zu cases, %.6f s computing, %.6f s in MPI (%.3f ms per case), %zu bytes sent\n", rank_,
-                   cases, working_s, in_mpi_s, cases ? 1e3 * in_mpi_s / static_cast<double>(cases + 1) : 0.0, bytes);
+                   cases, working_s, in_mpi_s, cases ? 1e3 * in_mpi_s / static_cast<double>(cases) : 0.0, bytes);
   }
 
   // The root: its main thread answers the workers; a second thread computes.
+  // A worker asks for its next case when it starts one, so its request can
+  // wait for a whole case: the dispatcher polls every kPoll. Near the end
+  // (no more cases left than ranks) a worker gets its next case only once it
+  // has sent its record, so no case waits behind a running one while a rank
+  // idles; its request then waits at most kPollTail.
   void dispatch(const std::vector<std::size_t>& todo, const std::function<void()>& first,
                 const std::function<std::string(std::size_t)>& work,
                 const std::function<void(std::size_t, std::string&&)>& gather) {
     std::mutex m;
+    std::condition_variable wake;  // a record of the root's own, or its compute thread is done
     std::size_t next = 0;
     auto take = [&]() -> std::uint64_t {
       std::lock_guard lock(m);
       return next < todo.size() ? todo[next++] : kNone;
     };
+    auto left = [&] {
+      std::lock_guard lock(m);
+      return todo.size() - next;
+    };
     std::deque<std::pair<std::size_t, std::string>> local;  // records of the root's own cases
-    std::atomic<bool> computing = true;
+    bool computing = true;
     std::exception_ptr failure;
+    double computing_s = 0;  // the root's own cases (RAILVIB_MPI_STATS)
+    std::size_t computed = 0;
     std::thread compute([&] {
       try {
         first();
         for (std::uint64_t i; (i = take()) != kNone;) {
+          const auto t0 = Clock::now();
           std::string record = work(static_cast<std::size_t>(i));
+          computing_s += std::chrono::duration<double>(Clock::now() - t0).count(), ++computed;
           std::lock_guard lock(m);
           local.emplace_back(static_cast<std::size_t>(i), std::move(record));
+          wake.notify_one();
         }
       } catch (...) {
-        failure = std::current_exception();
         std::lock_guard lock(m);
+        failure = std::current_exception();
         next = todo.size();  // the workers get "stop"
       }
+      std::lock_guard lock(m);
       computing = false;
+      wake.notify_one();
     });
-    int stopped = 0;
+    // Per worker: cases granted and not yet recorded, and a request held back.
+    std::vector<int> running(static_cast<std::size_t>(size_), 0);
+    std::vector<char> held(static_cast<std::size_t>(size_), 0), heard(static_cast<std::size_t>(size_), 0);
+    int stopped = 0, silent = size_ - 1, holding = 0;
     std::string buffer;
     double serving_s = 0, fastest_s = HUGE_VAL;  // receiving, granting, gathering the workers' records (RAILVIB_MPI_STATS)
-    std::size_t served = 0;
-    while (stopped < size_ - 1 || computing || !local.empty()) {
-      bool busy = false;
-      int flag = 0;
-      MPI_Status status;
-      check(MPI_Iprobe(MPI_ANY_SOURCE, kTagRequest, MPI_COMM_WORLD, &flag, &status), "MPI_Iprobe");
-      if (flag) {
-        busy = true;
-        const auto t0 = Clock::now();
-        int bytes = 0;
-        MPI_Get_count(&status, MPI_BYTE, &bytes);
-        buffer.resize(static_cast<std::size_t>(bytes));
-        check(MPI_Recv(buffer.data(), bytes, MPI_BYTE, status.MPI_SOURCE, kTagRequest, MPI_COMM_WORLD, MPI_STATUS_IGNORE), "MPI_Recv");
-        std::uint64_t done = kNone;
-        if (buffer.size() < sizeof done) throw NumericalError("MPI: a short message from a worker");
-        std::memcpy(&done, buffer.data(), sizeof done);
-        const std::uint64_t grant = take();
-        check(MPI_Send(&grant, 1, MPI_UINT64_T, status.MPI_SOURCE, kTagGrant, MPI_COMM_WORLD), "MPI_Send");
-        stopped += grant == kNone ? 1 : 0;
-        if (done != kNone) gather(static_cast<std::size_t>(done), buffer.substr(sizeof done)), ++served;
-        const double took = std::chrono::duration<double>(Clock::now() - t0).count();
-        serving_s += took;
-        if (done != kNone) fastest_s = std::min(fastest_s, took);
-      }
+    std::size_t served = 0, polls = 0;
+    auto grant = [&](int to) {
+      const std::uint64_t g = take();
+      check(MPI_Send(&g, 1, MPI_UINT64_T, to, kTagGrant, MPI_COMM_WORLD), "MPI_Send");
+      if (g == kNone) ++stopped;
+      else ++running[static_cast<std::size_t>(to)];
+    };
+    for (;;) {
       for (;;) {
-        std::pair<std::size_t, std::string> r;
-        {
-          std::lock_guard lock(m);
-          if (local.empty()) break;
-          r = std::move(local.front());
-          local.pop_front();
+        int flag = 0;
+        MPI_Status status;
+        check(MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &status), "MPI_Iprobe");
+        if (!flag) break;
+        const auto t0 = Clock::now();
+        const int from = status.MPI_SOURCE;
+        const auto w = static_cast<std::size_t>(from);
+        if (status.MPI_TAG == kTagRequest) {
+          std::uint64_t starting = kNone;
+          check(MPI_Recv(&starting, 1, MPI_UINT64_T, from, kTagRequest, MPI_COMM_WORLD, MPI_STATUS_IGNORE), "MPI_Recv");
+          if (!heard[w]) heard[w] = 1, --silent;
+          // A worker that has a case running asks ahead; hold that back near the end.
+          if (running[w] > 0 && left() <= static_cast<std::size_t>(size_)) held[w] = 1, ++holding;
+          else grant(from);
+        } else if (status.MPI_TAG == kTagRecord) {
+          int bytes = 0;
+          MPI_Get_count(&status, MPI_BYTE, &bytes);
+          buffer.resize(static_cast<std::size_t>(bytes));
+          check(MPI_Recv(buffer.data(), bytes, MPI_BYTE, from, kTagRecord, MPI_COMM_WORLD, MPI_STATUS_IGNORE), "MPI_Recv");
+          std::uint64_t done = kNone;
+          if (buffer.size() < sizeof done) throw NumericalError("MPI: a short message from a worker");
+          std::memcpy(&done, buffer.data(), sizeof done);
+          --running[w];
+          if (held[w]) held[w] = 0, --holding, grant(from);
+          gather(static_cast<std::size_t>(done), buffer.substr(sizeof done));
+          ++served;
+          fastest_s = std::min(fastest_s, std::chrono::duration<double>(Clock::now() - t0).count());
+        } else {
+          throw NumericalError("MPI: a message with an unknown tag from rank " + std::to_string(from));
         }
-        busy = true;
-        gather(r.first, std::move(r.second));
+        serving_s += std::chrono::duration<double>(Clock::now() - t0).count();
       }
-      if (!busy) std::this_thread::sleep_for(kIdle);
+      std::unique_lock lock(m);
+      while (!local.empty()) {
+        auto r = std::move(local.front());
+        local.pop_front();
+        lock.unlock();
+        gather(r.first, std::move(r.second));
+        lock.lock();
+      }
+      if (stopped == size_ - 1 && !computing) break;
+      // Quick polls while a worker waits for its first case or a held-back
+      // request waits for its record; once every worker is stopped, only
+      // the root's own records wake it.
+      const auto poll = silent > 0 || holding > 0 ? kPollTail : kPoll;
+      if (stopped == size_ - 1) wake.wait(lock, [&] { return !local.empty() || !computing; });
+      else wake.wait_for(lock, poll, [&] { return !local.empty(); });
+      ++polls;
     }
     compute.join();
     if (std::getenv("RAILVIB_MPI_STATS"))
-      std::fprintf(stderr, "railvib mpi: rank 0: %zu records of other ranks, %.6f s serving them (%.3f ms per record, fastest %.3f ms)\n",
-                   served, serving_s, served ? 1e3 * serving_s / static_cast<double>(served) : 0.0, served ? 1e3 * fastest_s : 0.0);
+      std::fprintf(stderr,
+                   "railvib mpi: rank 0: %zu cases, %.6f s computing; %zu records of other ranks, %.6f s serving them (%.3f ms per "
+                   "record, fastest %.3f ms), %zu polls\n",
+                   computed, computing_s, served, serving_s, served ? 1e3 * serving_s / static_cast<double>(served) : 0.0, served ? 1e3 * fastest_s : 0.0, polls);
     if (failure) std::rethrow_exception(failure);
   }
 
