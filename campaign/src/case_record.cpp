@@ -156,19 +156,24 @@ CaseResult decode_case(const std::string& bytes) {
   return c;
 }
 
-std::uint64_t case_hash(const Plan& plan, std::size_t i, const propagation::FreeFieldOptions& ff) {
-  const Case& k = plan.cases[i];
+std::uint64_t study_digest(const Study& study) {
   std::uint64_t h = 14695981039346656037ULL;
   fnv(h, kHeader);
-  fnv(h, k.study->document ? k.study->document->to_toml() : std::string());
+  fnv(h, study.document ? study.document->to_toml() : std::string());
+  return h;
+}
+
+std::uint64_t case_hash(const Plan& plan, std::size_t i, const propagation::FreeFieldOptions& ff) {
+  const Case& k = plan.cases[i];
+  std::uint64_t h = plan.study_digests[k.configuration * plan.points.size() + k.point];
   fnv(h, k.sample.smooth ? "smooth" : "seed " + std::to_string(k.sample.seed));
   fnv(h, k.folder);
   for (double x : {ff.f_max_hz, ff.impulse_s, ff.tolerance}) fnv(h, io::format_number(x));
   return h;
 }
 
-void write_case_marker(const fs::path& dir, std::uint64_t hash, const std::string& record) {
-  const fs::path tmp = dir / (std::string(kCaseMarker) + ".tmp-" + std::to_string(::getpid()));
+void write_case_marker(const fs::path& dir, std::uint64_t hash, const std::string& record, const char* name) {
+  const fs::path tmp = dir / (std::string(name) + ".tmp-" + std::to_string(::getpid()));
   {
     std::ofstream out(tmp, std::ios::binary);
     out << kHeader << hex(hash) << "\n";
@@ -177,18 +182,32 @@ void write_case_marker(const fs::path& dir, std::uint64_t hash, const std::strin
     if (!out) throw InputError({tmp.string(), 0, 0}, "", "cannot write this file (disk full?)");
   }
   std::error_code ec;
-  fs::rename(tmp, dir / kCaseMarker, ec);
-  if (ec) throw InputError({(dir / kCaseMarker).string(), 0, 0}, "", "cannot move the completion marker into place: " + ec.message());
+  fs::rename(tmp, dir / name, ec);
+  if (ec) throw InputError({(dir / name).string(), 0, 0}, "", "cannot move the case marker into place: " + ec.message());
 }
 
-std::optional<std::string> read_case_marker(const fs::path& dir, std::uint64_t hash) {
-  std::ifstream in(dir / kCaseMarker, std::ios::binary);
+std::optional<std::string> read_case_marker(const fs::path& dir, std::uint64_t hash, const char* name) {
+  std::ifstream in(dir / name, std::ios::binary);
   if (!in) return std::nullopt;
   std::string all((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   const std::string head = std::string(kHeader) + hex(hash) + "\n";
   if (all.compare(0, head.size(), head) != 0) return std::nullopt;
   all.erase(0, head.size());
   return all;
+}
+
+CaseResult read_case_record(const Plan& plan, const fs::path& folder, std::size_t i, const propagation::FreeFieldOptions& ff, bool series) {
+  const fs::path dir = folder / plan.cases[i].folder;
+  const std::uint64_t h = case_hash(plan, i, ff);
+  auto record = read_case_marker(dir, h);
+  if (!record) record = read_case_marker(dir, h, kCaseFailure);
+  if (!record) throw NumericalError("case record: " + dir.string() + " has no " + kCaseMarker + " or " + kCaseFailure + " of this run");
+  CaseResult c = decode_case(*record);
+  if (!series) {
+    std::vector<double>().swap(c.time_s), std::vector<double>().swap(c.central_force_n);
+    std::vector<double>().swap(c.distribution_n), std::vector<std::vector<double>>().swap(c.velocity_m_s);
+  }
+  return c;
 }
 
 }  // namespace railvib::campaign

@@ -6,6 +6,7 @@
 
 #include <toml++/toml.h>
 
+#include <railvib/campaign/case_record.hpp>
 #include <railvib/io/csv.hpp>
 
 namespace railvib::campaign {
@@ -89,6 +90,27 @@ std::string Plan::point_folder(std::size_t configuration, std::size_t point) con
   return f;
 }
 
+std::vector<std::string> Plan::point_overrides(std::size_t ci, std::size_t pi) const {
+  std::vector<std::string> set = configurations[ci].overrides;
+  set.insert(set.end(), overrides.begin(), overrides.end());
+  for (std::size_t k = 0; k < sweeps.size(); ++k) set.push_back(sweeps[k].key + "=" + sweeps[k].values[points[pi][k]]);
+  return set;
+}
+
+Study Plan::point_study(std::size_t ci, std::size_t pi) const { return load_study(configurations[ci].file, point_overrides(ci, pi)); }
+
+void Plan::apply_sample(std::size_t i, Study& st) const {
+  const Sample& s = cases[i].sample;
+  if (s.smooth) st.irregularity.reset();
+  else if (random_rail(st)) st.irregularity->seed = s.seed;
+}
+
+Study Plan::case_study(std::size_t i) const {
+  Study st = point_study(cases[i].configuration, cases[i].point);
+  apply_sample(i, st);
+  return st;
+}
+
 std::string Plan::point_label(std::size_t point) const {
   std::string s;
   for (std::size_t k = 0; k < sweeps.size(); ++k) {
@@ -170,15 +192,13 @@ Plan read_plan(const fs::path& file, const std::vector<std::string>& overrides, 
     plan.points = std::move(next);
   }
 
+  plan.overrides = overrides;
   for (std::size_t ci = 0; ci < plan.configurations.size(); ++ci) {
     const auto& c = plan.configurations[ci];
     for (std::size_t pi = 0; pi < plan.points.size(); ++pi) {
-      std::vector<std::string> set = c.overrides;
-      set.insert(set.end(), overrides.begin(), overrides.end());
-      for (std::size_t k = 0; k < plan.sweeps.size(); ++k) set.push_back(plan.sweeps[k].key + "=" + plan.sweeps[k].values[plan.points[pi][k]]);
       Study base;
       try {
-        base = load_study(c.file, set);
+        base = plan.point_study(ci, pi);
         if (base.soil && !base.soil->receivers_m.empty()) (void)base.free_field_footprint();  // refuse before running
       } catch (const InputError& e) {
         // The campaign key that brought the bad value in, the study's own words after it.
@@ -193,13 +213,9 @@ Plan read_plan(const fs::path& file, const std::vector<std::string>& overrides, 
         if (!campaign) throw;
         throw InputError(c.where, "configuration." + c.name, std::string(e.what()));
       }
+      plan.study_digests.push_back(study_digest(base));
       const std::string folder = plan.point_folder(ci, pi);
-      auto add = [&](Sample s, std::string sub) {
-        auto st = std::make_shared<Study>(base);
-        if (s.smooth) st->irregularity.reset();
-        else if (random_rail(*st)) st->irregularity->seed = s.seed;
-        plan.cases.push_back({ci, pi, s, sub.empty() ? folder : folder + "/" + sub, st});
-      };
+      auto add = [&](Sample s, std::string sub) { plan.cases.push_back({ci, pi, s, sub.empty() ? folder : folder + "/" + sub}); };
       if (random_rail(base)) {
         const auto first = base.irregularity->seed;
         for (int k = 0; k < plan.seeds; ++k) add({false, first + static_cast<unsigned long long>(k)}, k == 0 ? "" : "seed_" + std::to_string(first + k));

@@ -3,11 +3,14 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <algorithm>
+#include <functional>
 #include <map>
 #include <sstream>
 
 #include <railvib/analysis/din4150.hpp>
 #include <railvib/analysis/third_octave.hpp>
+#include <railvib/campaign/case_record.hpp>
 #include <railvib/campaign/spectral_peak.hpp>
 #include <railvib/core/parallel.hpp>
 #include <railvib/io/csv.hpp>
@@ -55,6 +58,19 @@ const Case* shown(const Plan& p, std::size_t ci, bool smooth) {
 
 std::size_t index_of(const Plan& p, const Case* c) { return static_cast<std::size_t>(c - p.cases.data()); }
 
+// A case's record read back from its folder (case_record.hpp).
+using RecordFn = std::function<CaseResult(std::size_t)>;
+
+// What the figures and tables read: the run's receptances and the records
+// of the cases they show, read back from the case folders with their time
+// series (the few shown() gives, never one per case).
+struct Shown {
+  const CampaignResult& run;
+  std::map<std::size_t, CaseResult> cases;  ///< by case index
+  std::map<std::size_t, Study> studies;     ///< of the shown irregular case, by configuration
+  const CaseResult& operator()(const Plan& p, const Case* c) const { return cases.at(index_of(p, c)); }
+};
+
 const char* kHead =
     "set terminal pngcairo size 1000,700 noenhanced font ',10'\nset datafile separator ','\nset grid\nset key top right\n";
 
@@ -90,12 +106,11 @@ std::vector<std::string> legends(const Plan& p) {
   return l;
 }
 
-Figure fig09(const Plan& p, const CampaignResult& r, const fs::path& dir) {
-  const std::size_t P = p.points.size();
+Figure fig09(const Plan& p, const Shown& r, const fs::path& dir) {
   std::vector<std::string> header{"frequency_hz"};
-  std::vector<std::vector<double>> cols{r.receptance[0].frequency_hz};
+  std::vector<std::vector<double>> cols{r.run.receptance[0].frequency_hz};
   for (std::size_t i = 0; i < p.configurations.size(); ++i) {
-    const auto& rc = r.receptance[i * P];
+    const auto& rc = r.run.receptance[i];
     std::vector<double> db, ph;
     for (const auto& z : rc.receptance.direct_m_per_n) db.push_back(20 * std::log10(std::abs(z))), ph.push_back(180 / kPi * std::arg(z));
     header.push_back(p.configurations[i].name + "_direct_db_re_1m_per_n");
@@ -104,8 +119,8 @@ Figure fig09(const Plan& p, const CampaignResult& r, const fs::path& dir) {
     cols.push_back(ph);
   }
   std::vector<std::string> titles = legends(p);
-  for (std::size_t k = 0; k < r.reference_receptance.size(); ++k) {
-    const auto& rc = r.reference_receptance[k];
+  for (std::size_t k = 0; k < r.run.reference_receptance.size(); ++k) {
+    const auto& rc = r.run.reference_receptance[k];
     std::vector<double> db, ph;
     for (const auto& z : rc.receptance.direct_m_per_n) db.push_back(20 * std::log10(std::abs(z))), ph.push_back(180 / kPi * std::arg(z));
     header.push_back("reference_" + std::to_string(k) + "_direct_db_re_1m_per_n");
@@ -127,15 +142,15 @@ Figure fig09(const Plan& p, const CampaignResult& r, const fs::path& dir) {
   return {"fig09_receptance", "Direct receptance of each configuration's track (Fig. 9)", gp.str()};
 }
 
-Figure fig13a(const Plan& p, const CampaignResult& r, const fs::path& dir) {
+Figure fig13a(const Plan& p, const Shown& r, const fs::path& dir) {
   std::vector<std::string> header{"sleeper"};
   std::vector<std::vector<double>> cols(1);
   const Case* c0 = shown(p, 0, true);
-  for (std::size_t s = 0; s < r.cases[index_of(p, c0)].distribution_n.size(); ++s) cols[0].push_back(static_cast<double>(s));
+  for (std::size_t s = 0; s < r(p, c0).distribution_n.size(); ++s) cols[0].push_back(static_cast<double>(s));
   for (std::size_t i = 0; i < p.configurations.size(); ++i) {
     header.push_back(p.configurations[i].name + "_ground_force_kn");
     std::vector<double> kn;
-    for (double f : r.cases[index_of(p, shown(p, i, true))].distribution_n) kn.push_back(f / 1e3);
+    for (double f : r(p, shown(p, i, true)).distribution_n) kn.push_back(f / 1e3);
     cols.push_back(kn);
   }
   write_columns(dir / "fig13a_load_distribution.csv", header, cols);
@@ -147,14 +162,14 @@ Figure fig13a(const Plan& p, const CampaignResult& r, const fs::path& dir) {
   return {"fig13a_load_distribution", "Load distribution on the sleepers when the central one peaks (smooth rail; Fig. 13a)", gp.str()};
 }
 
-Figure fig13b(const Plan& p, const CampaignResult& r, const fs::path& dir) {
-  const auto& base = r.cases[index_of(p, shown(p, p.reference, false))];
+Figure fig13b(const Plan& p, const Shown& r, const fs::path& dir) {
+  const auto& base = r(p, shown(p, p.reference, false));
   std::vector<std::string> header{"time_s"};
   std::vector<std::vector<double>> cols{base.time_s};
   double peak = 0;
   for (double f : base.central_force_n) peak = std::max(peak, std::abs(f));
   for (std::size_t i = 0; i < p.configurations.size(); ++i) {
-    const auto& c = r.cases[index_of(p, shown(p, i, false))];
+    const auto& c = r(p, shown(p, i, false));
     std::vector<double> kn, rel;
     for (std::size_t k = 0; k < c.central_force_n.size(); ++k) {
       kn.push_back(c.central_force_n[k] / 1e3);
@@ -185,14 +200,14 @@ Figure fig13b(const Plan& p, const CampaignResult& r, const fs::path& dir) {
   return {"fig13b_central_force", "Central ground force of each configuration and its difference to the reference (Fig. 13b)", gp.str()};
 }
 
-Figure fig14(const Plan& p, const CampaignResult& r, const fs::path& dir) {
-  const auto& base = r.cases[index_of(p, shown(p, p.reference, false))];
+Figure fig14(const Plan& p, const Shown& r, const fs::path& dir) {
+  const auto& base = r(p, shown(p, p.reference, false));
   const auto& g = base.train;
   const double f_max = g.axle_hz() > 0 ? std::min(0.45 / base.dt_s, 2.2 * g.axle_hz()) : 60.0;
   std::vector<std::string> header{"frequency_hz"};
   std::vector<std::vector<double>> cols(1);
   for (std::size_t i = 0; i < p.configurations.size(); ++i) {
-    const auto& c = r.cases[index_of(p, shown(p, i, false))];
+    const auto& c = r(p, shown(p, i, false));
     const auto s = padded_spectrum(c.central_force_n, c.dt_s);
     std::vector<double> a;
     for (std::size_t k = 0; k < s.bins() && s.frequency_hz(k) <= f_max; ++k) {
@@ -219,16 +234,16 @@ Figure fig14(const Plan& p, const CampaignResult& r, const fs::path& dir) {
 }
 
 // Figs 15–17 at the nearest receiver.
-std::vector<Figure> fig15_17(const Plan& p, const CampaignResult& r, const fs::path& dir) {
+std::vector<Figure> fig15_17(const Plan& p, const Shown& r, const fs::path& dir) {
   std::vector<Figure> out;
-  const auto& base = r.cases[index_of(p, shown(p, p.reference, false))];
+  const auto& base = r(p, shown(p, p.reference, false));
   if (base.receivers_m.empty()) return out;
   const std::string d = io::format_number(base.receivers_m.front());
   std::vector<std::string> hv{"time_s"}, hk{"time_s"}, hs{"frequency_hz"}, hb{"centre_hz"};
   std::vector<std::vector<double>> cv{base.time_s}, ck{base.time_s}, cs(1), cb(1);
   const double f_max = std::min(100.0, 0.45 / base.dt_s);
   for (std::size_t i = 0; i < p.configurations.size(); ++i) {
-    const auto& c = r.cases[index_of(p, shown(p, i, false))];
+    const auto& c = r(p, shown(p, i, false));
     if (c.velocity_m_s.empty()) continue;
     std::vector<double> mm;
     for (double v : c.velocity_m_s.front()) mm.push_back(v * 1e3);
@@ -264,7 +279,7 @@ std::vector<Figure> fig15_17(const Plan& p, const CampaignResult& r, const fs::p
   for (std::size_t i = 0; i + 1 < hv.size(); ++i) names.push_back(hv[i + 1].substr(0, hv[i + 1].size() - 5));
   std::vector<std::string> leg;
   for (std::size_t i = 0; i < p.configurations.size(); ++i)
-    if (!r.cases[index_of(p, shown(p, i, false))].velocity_m_s.empty()) leg.push_back(legend(p, i));
+    if (!r(p, shown(p, i, false)).velocity_m_s.empty()) leg.push_back(legend(p, i));
   std::ostringstream a;
   a << kHead << "set output 'fig15_velocity.png'\nset title " << q("Vertical ground velocity at " + d + " m (paper Fig. 15)")
     << "\nset xlabel 'time [s]'\nset ylabel 'velocity [mm/s] (upward)'\n" << plot_columns("fig15_velocity.csv", 2, leg);
@@ -293,8 +308,8 @@ const MetricRow* sampled_or_smooth(const std::vector<MetricRow>& rows, const std
   return r ? r : find_metric(rows, metric, c, 0, true);
 }
 
-Figure fig18(const Plan& p, const std::vector<MetricRow>& rows, const CampaignResult& r, const fs::path& dir) {
-  const auto& base = r.cases[index_of(p, shown(p, p.reference, false))];
+Figure fig18(const Plan& p, const std::vector<MetricRow>& rows, const Shown& r, const fs::path& dir) {
+  const auto& base = r(p, shown(p, p.reference, false));
   std::vector<std::string> header{"receiver_m"};
   std::vector<std::vector<double>> cols{base.receivers_m};
   std::ostringstream fits;
@@ -335,28 +350,39 @@ Figure fig18(const Plan& p, const std::vector<MetricRow>& rows, const CampaignRe
   return {"fig18_attenuation", "PPV and KB_Fmax against distance with their fits (Fig. 18)", gp.str()};
 }
 
-// One figure per numeric sweep: the metric's mean ± sd over samples against the swept value.
-std::vector<Figure> sweep_figures(const Plan& p, const std::vector<MetricRow>& rows, const CampaignResult& r, const fs::path& dir) {
-  std::vector<Figure> out;
-  if (p.sweeps.empty() || p.sweeps.front().numbers.empty()) return out;
-  const auto& sw = p.sweeps.front();
+// The points along the first sweep, the others at their first value (ascending).
+std::vector<std::size_t> swept_points(const Plan& p) {
+  std::vector<std::size_t> points;
+  if (p.sweeps.empty()) return points;
+  for (std::size_t pi = 0; pi < p.points.size(); ++pi) {
+    bool rest_first = true;
+    for (std::size_t k = 1; k < p.sweeps.size(); ++k) rest_first = rest_first && p.points[pi][k] == 0;
+    if (rest_first) points.push_back(pi);
+  }
+  return points;
+}
+
+// The metrics drawn against the first sweep (those of the nearest receiver
+// from `c0`, the first case).
+std::vector<std::string> swept_metrics(const CaseResult& c0) {
   std::vector<std::string> metrics{"central_peak_n", "nominal_peak_n"};
-  const auto& c0 = r.cases.front();
   if (!c0.receivers_m.empty()) {
     metrics.push_back("ppv_" + io::format_number(c0.receivers_m.front()) + "m_m_s");
     metrics.push_back("kb_fmax_" + io::format_number(c0.receivers_m.front()) + "m");
   }
-  for (const auto& m : metrics) {
+  return metrics;
+}
+
+// One figure per numeric sweep: the metric's mean ± sd over samples against the swept value.
+std::vector<Figure> sweep_figures(const Plan& p, const std::vector<MetricRow>& rows, const Shown& r, const fs::path& dir) {
+  std::vector<Figure> out;
+  if (p.sweeps.empty() || p.sweeps.front().numbers.empty()) return out;
+  const auto& sw = p.sweeps.front();
+  for (const auto& m : swept_metrics(r(p, &p.cases.front()))) {
     std::vector<std::string> header{sw.key};
     std::vector<std::vector<double>> cols(1);
-    std::vector<std::size_t> points;
-    for (std::size_t pi = 0; pi < p.points.size(); ++pi) {
-      bool rest_first = true;
-      for (std::size_t k = 1; k < p.sweeps.size(); ++k) rest_first = rest_first && p.points[pi][k] == 0;
-      if (!rest_first) continue;
-      points.push_back(pi);
-      cols[0].push_back(sw.numbers[p.points[pi][0]]);
-    }
+    const std::vector<std::size_t> points = swept_points(p);
+    for (std::size_t pi : points) cols[0].push_back(sw.numbers[p.points[pi][0]]);
     std::ostringstream plot;
     for (std::size_t i = 0; i < p.configurations.size(); ++i) {
       for (bool smooth : {false, true}) {
@@ -406,22 +432,38 @@ class MixedCsv {
   std::ofstream out_;
 };
 
-void write_statistics(const fs::path& file, const std::vector<MetricRow>& rows) {
+// statistics.csv, row by row as campaign_metrics() gives them; keeps the
+// rows the report reads (the first sweep point's, and the swept metrics
+// along the first sweep), so its memory grows with neither the samples nor
+// the other sweeps' points.
+std::vector<MetricRow> write_statistics(const fs::path& file, const Plan& p, const RecordFn& record) {
+  std::vector<MetricRow> kept;
+  const auto along = swept_points(p);
+  const auto metrics = swept_metrics(record(0));
   MixedCsv csv(file, {"metric", "configuration", "point", "rail", "n", "mean", "sd", "min", "max"});
-  for (const auto& r : rows) {
+  campaign_metrics(p, record, [&](MetricRow&& r) {
     csv.row({r.metric, r.configuration, std::to_string(r.point), r.smooth ? "smooth" : "irregular"},
             {static_cast<double>(r.summary.n), r.summary.mean, r.summary.sd, r.summary.min, r.summary.max});
-  }
+    if (r.point == 0 || (std::binary_search(along.begin(), along.end(), r.point) &&
+                         std::find(metrics.begin(), metrics.end(), r.metric) != metrics.end()))
+      kept.push_back(std::move(r));
+  });
   csv.close();
+  return kept;
 }
 
-void write_summary(const fs::path& file, const Plan& p, const CampaignResult& r) {
+// One row per case, read back case by case (twice: the header needs the
+// widest case's metrics first). Returns the cases that failed.
+std::vector<std::size_t> write_summary(const fs::path& file, const Plan& p, const RecordFn& record) {
   std::vector<std::string> header{"case", "configuration"};
   for (const auto& s : p.sweeps) header.push_back(s.key);
   header.push_back("rail"), header.push_back("status"), header.push_back("error"), header.push_back("seed");
   // The metric names of the widest case (every case of a campaign has the same receivers).
   std::vector<std::string> names;
-  for (const auto& c : r.cases) {
+  std::vector<std::size_t> failed;
+  for (std::size_t i = 0; i < p.cases.size(); ++i) {
+    const CaseResult c = record(i);
+    if (!c.ok) failed.push_back(i);
     const auto m = case_metrics(c);
     if (m.size() > names.size()) {
       names.clear();
@@ -439,10 +481,11 @@ void write_summary(const fs::path& file, const Plan& p, const CampaignResult& r)
       text.push_back(v);
     }
     text.push_back(k.sample.smooth ? "smooth" : "irregular");
-    text.push_back(r.cases[i].ok ? "ok" : "failed");
-    text.push_back(r.cases[i].error);
+    const CaseResult c = record(i);
+    text.push_back(c.ok ? "ok" : "failed");
+    text.push_back(c.error);
     std::vector<double> values{k.sample.smooth ? NAN : static_cast<double>(k.sample.seed)};
-    const auto m = r.cases[i].ok ? case_metrics(r.cases[i]) : std::vector<std::pair<std::string, double>>{};
+    const auto m = c.ok ? case_metrics(c) : std::vector<std::pair<std::string, double>>{};
     for (const auto& n : names) {
       double v = NAN;
       for (const auto& x : m)
@@ -452,6 +495,7 @@ void write_summary(const fs::path& file, const Plan& p, const CampaignResult& r)
     csv.row(text, values);
   }
   csv.close();
+  return failed;
 }
 
 std::string spread(const MetricRow* r, double scale = 1) {
@@ -462,14 +506,14 @@ std::string spread(const MetricRow* r, double scale = 1) {
          report_number(s.max * scale) + "], n = " + std::to_string(s.n);
 }
 
-void parameter_table(std::ostream& md, const Plan& p, const ReportOptions& o) {
+void parameter_table(std::ostream& md, const Plan& p, const Shown& r, const ReportOptions& o) {
   md << "## Parameters and assumptions\n\n| parameter | unit |";
   for (const auto& c : p.configurations) md << " " << c.name << " |";
   md << " source |\n|---|---|";
   for (std::size_t i = 0; i < p.configurations.size(); ++i) md << "---|";
   md << "---|\n";
   std::vector<const Study*> st;
-  for (std::size_t i = 0; i < p.configurations.size(); ++i) st.push_back(shown(p, i, false)->study.get());
+  for (std::size_t i = 0; i < p.configurations.size(); ++i) st.push_back(&r.studies.at(i));
   auto row = [&](const std::string& name, const std::string& unit, auto&& value, const std::string& source) {
     md << "| " << name << " | " << unit << " |";
     for (const auto* s : st) md << " " << value(*s) << " |";
@@ -537,10 +581,10 @@ void parameter_table(std::ostream& md, const Plan& p, const ReportOptions& o) {
      << " |" << blanks << " assumed (propagation/free_field.hpp) |\n\n";
 }
 
-void findings_table(std::ostream& md, const Plan& p, const std::vector<MetricRow>& rows, const CampaignResult& r) {
+void findings_table(std::ostream& md, const Plan& p, const std::vector<MetricRow>& rows, const Shown& r) {
   const std::size_t main = p.configurations.size() - 1;
   const std::string mn = p.configurations[main].name, ref = p.configurations[p.reference].name;
-  const auto& c = r.cases[index_of(p, shown(p, main, false))];
+  const auto& c = r(p, shown(p, main, false));
   md << "## Findings: paper beside this run\n\n"
         "Measured: mean ± sd [min, max] over the irregularity samples (n), at the first sweep point; "
         "\"smooth\" is the smooth-rail run. Differences are paired by seed.\n\n"
@@ -566,7 +610,7 @@ void findings_table(std::ostream& md, const Plan& p, const std::vector<MetricRow
   if (!c.receivers_m.empty()) {
     const std::string d = io::format_number(c.receivers_m.front());
     std::string expected;
-    const auto* st = shown(p, main, false)->study.get();
+    const auto* st = &r.studies.at(main);
     if (st->soil && st->soil->layers.size() > 1) {
       const auto& l = st->soil->layers.front();
       expected = "c_P/4d = " + report_number(l.pressure_speed_m_s() / (4 * l.thickness_m)) + " Hz";
@@ -586,23 +630,31 @@ void findings_table(std::ostream& md, const Plan& p, const std::vector<MetricRow
 
 }  // namespace
 
-void write_report(const Plan& p, const CampaignResult& r, const fs::path& folder, const ReportOptions& o,
+void write_report(const Plan& p, const CampaignResult& run, const fs::path& folder, const ReportOptions& o,
                   const std::vector<CampaignResult::Stage>& timings) {
-  const auto rows = campaign_metrics(p, r);
-  write_statistics(folder / "statistics.csv", rows);
-  write_summary(folder / "summary.csv", p, r);
+  const RecordFn record = [&](std::size_t i) { return read_case_record(p, folder, i, o.free_field, false); };
+  const auto rows = write_statistics(folder / "statistics.csv", p, record);
+  const auto failed_cases = write_summary(folder / "summary.csv", p, record);
+  Shown r{run, {}, {}};
+  for (std::size_t i = 0; i < p.configurations.size(); ++i) {
+    for (bool smooth : {false, true}) {
+      const std::size_t k = index_of(p, shown(p, i, smooth));
+      if (!r.cases.contains(k)) r.cases.emplace(k, read_case_record(p, folder, k, o.free_field, true));
+    }
+    r.studies.emplace(i, p.case_study(index_of(p, shown(p, i, false))));
+  }
   const fs::path figs = folder / "figures";
   fs::create_directories(figs);
   // The time-series figures need every shown run; a failed one leaves them out.
   std::string missing;
   for (std::size_t i = 0; i < p.configurations.size(); ++i)
     for (bool smooth : {false, true})
-      if (const Case* c = shown(p, i, smooth); !r.cases[index_of(p, c)].ok && missing.find(c->folder + ",") == std::string::npos) missing += c->folder + ",";
+      if (const Case* c = shown(p, i, smooth); !r(p, c).ok && missing.find(c->folder + ",") == std::string::npos) missing += c->folder + ",";
   std::vector<Figure> figures{fig09(p, r, figs)};
   if (missing.empty()) {
     for (auto& f : {fig13a(p, r, figs), fig13b(p, r, figs), fig14(p, r, figs)}) figures.push_back(f);
     for (auto& f : fig15_17(p, r, figs)) figures.push_back(std::move(f));
-    if (!r.cases.front().receivers_m.empty()) figures.push_back(fig18(p, rows, r, figs));
+    if (!r(p, &p.cases.front()).receivers_m.empty()) figures.push_back(fig18(p, rows, r, figs));
   } else if (o.warn) {
     o.warn("figures 13-18 left out: the run(s) they show failed (" + missing.substr(0, missing.size() - 1) + ")");
   }
@@ -626,14 +678,13 @@ void write_report(const Plan& p, const CampaignResult& r, const fs::path& folder
   md << "Configurations: ";
   for (std::size_t i = 0; i < p.configurations.size(); ++i) md << (i ? "; " : "") << "**" << legend(p, i) << "** (`" << p.configurations[i].name << "/`)";
   md << ". Differences are taken against " << p.configurations[p.reference].name << ".\n\n";
-  if (r.failed > 0) {
-    md << "**" << r.failed << " of " << p.cases.size() << " runs failed**; they count in no statistic (summary.csv gives each one's `error`):";
-    for (std::size_t i = 0; i < p.cases.size(); ++i)
-      if (!r.cases[i].ok) md << " `" << p.cases[i].folder << "`";
+  if (!failed_cases.empty()) {
+    md << "**" << failed_cases.size() << " of " << p.cases.size() << " runs failed**; they count in no statistic (summary.csv gives each one's `error`):";
+    for (std::size_t i : failed_cases) md << " `" << p.cases[i].folder << "`";
     md << ".\n\n";
   }
   findings_table(md, p, rows, r);
-  parameter_table(md, p, o);
+  parameter_table(md, p, r, o);
   md << "## Statistics (first sweep point)\n\n| metric | configuration | rail | n | mean | sd | min | max |\n|---|---|---|---|---|---|---|---|\n";
   for (const auto& row : rows) {
     if (row.point != 0) continue;
@@ -652,8 +703,8 @@ void write_report(const Plan& p, const CampaignResult& r, const fs::path& folder
   }
   md << "## Stage timings\n\n| stage | wall time [s] |\n|---|---|\n";
   for (const auto& s : timings) md << "| " << s.name << " | " << report_number(s.seconds) << " |\n";
-  for (const auto& s : r.stages) md << "| " << s.name << " | " << report_number(s.seconds) << " |\n";
-  md << "\nSoil transfer-function sets: " << r.free_field_models << ", of which " << r.free_field_cached
+  for (const auto& s : run.stages) md << "| " << s.name << " | " << report_number(s.seconds) << " |\n";
+  md << "\nSoil transfer-function sets: " << run.free_field_models << ", of which " << run.free_field_cached
      << " read from the cache (each shared by every run on the same site and record shape).\n";
   if (!md) throw InputError({(folder / "report.md").string(), 0, 0}, "", "cannot write this file");
 }

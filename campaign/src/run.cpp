@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdint>
 #include <cmath>
 #include <map>
 #include <memory>
@@ -164,10 +165,14 @@ class LocalDistributor final : public CaseDistributor {
 };
 
 // Soil transfer functions per site and record shape, built once in this
-// process by the first case that needs them (the others wait for it).
+// process by the first case that needs them (the others wait for it). With
+// a cache folder at most `keep` sets stay in memory (the least recently used
+// goes; it is read back from the cache if needed again), so that a sweep
+// over speeds (a record shape each) does not grow a process; without one,
+// every set is kept, since building one again costs seconds.
 class FreeFieldModels {
  public:
-  explicit FreeFieldModels(const RunOptions& o) : o_(o) {}
+  FreeFieldModels(const RunOptions& o, std::size_t keep) : o_(o), keep_(std::max<std::size_t>(keep, 1)) {}
   std::shared_ptr<const propagation::FreeFieldModel> get(const propagation::Site& site, const soil::GroundForces& f, CaseResult& c) {
     const std::string key = site_key(site, f.sleeper.size(), f.time_s.size(), f.dt_s());
     std::shared_ptr<Slot> slot;
@@ -176,7 +181,9 @@ class FreeFieldModels {
       std::lock_guard lock(m_);
       auto& s = slots_[key];
       if (!s) s = std::make_shared<Slot>(), build = true;
+      s->used = ++clock_;
       slot = s;
+      if (build && !o_.cache_dir.empty()) forget_one();
     }
     if (build) {
       try {
@@ -198,21 +205,61 @@ class FreeFieldModels {
   struct Slot {
     std::promise<std::shared_ptr<const propagation::FreeFieldModel>> value;
     std::shared_future<std::shared_ptr<const propagation::FreeFieldModel>> future{value.get_future().share()};
+    std::uint64_t used = 0;
   };
+  // Above `keep` sets, drops the least recently used one that is built (a
+  // case using it holds its own reference).
+  void forget_one() {
+    if (slots_.size() <= keep_) return;
+    auto oldest = slots_.end();
+    for (auto it = slots_.begin(); it != slots_.end(); ++it) {
+      if (it->second->future.wait_for(std::chrono::seconds(0)) != std::future_status::ready) continue;
+      if (oldest == slots_.end() || it->second->used < oldest->second->used) oldest = it;
+    }
+    if (oldest != slots_.end()) slots_.erase(oldest);
+  }
   const RunOptions& o_;
+  std::size_t keep_;
   std::mutex m_;
+  std::uint64_t clock_ = 0;
   std::map<std::string, std::shared_ptr<Slot>> slots_;
 };
 
+// The studies of the points whose cases this process runs now: loaded when
+// the first of their cases starts, dropped when more than `keep` are held
+// (cases run in plan order, so a point's cases are near one another).
+class PointStudies {
+ public:
+  PointStudies(const Plan& plan, std::size_t keep) : plan_(plan), keep_(std::max<std::size_t>(keep, 1)) {}
+  Study case_study(std::size_t i) {
+    const std::size_t key = plan_.cases[i].configuration * plan_.points.size() + plan_.cases[i].point;
+    std::shared_ptr<const Study> st;
+    {
+      std::lock_guard lock(m_);
+      if (auto it = held_.find(key); it != held_.end()) st = it->second;
+    }
+    if (!st) {
+      st = std::make_shared<const Study>(plan_.point_study(plan_.cases[i].configuration, plan_.cases[i].point));
+      std::lock_guard lock(m_);
+      held_.emplace(key, st);
+      while (held_.size() > keep_) held_.erase(held_.begin());
+    }
+    Study out = *st;
+    plan_.apply_sample(i, out);
+    return out;
+  }
+
+ private:
+  const Plan& plan_;
+  std::size_t keep_;
+  std::mutex m_;
+  std::map<std::size_t, std::shared_ptr<const Study>> held_;
+};
+
 // Simulation, free field and analysis of case `k`, its files in `dir`.
-void run_case(const Plan& plan, const Case& k, const fs::path& dir, FreeFieldModels& models, CaseResult& c,
+void run_case(const Plan& plan, const Case& k, Study st, const fs::path& dir, FreeFieldModels& models, CaseResult& c,
               const std::function<void(double)>& advance) {
   constexpr double kSimulationShare = 0.7;  // of a case's progress bar (the rest: free field)
-  fs::create_directories(dir);
-  // A marker's temporary file left by a process killed while writing it.
-  for (const auto& e : fs::directory_iterator(dir))
-    if (e.path().filename().string().starts_with(std::string(kCaseMarker) + ".tmp-")) fs::remove(e.path());
-  Study st = *k.study;
   (void)st.require_simulation();
   auto& sim = *st.simulation;
   sim.options.progress = [&, last = std::size_t{0}](std::size_t done, std::size_t total) mutable {
@@ -281,39 +328,36 @@ std::string one_line(std::string s) {
 
 CampaignResult run_plan(const Plan& plan, const fs::path& folder, const RunOptions& options) {
   CampaignResult out;
-  const std::size_t C = plan.cases.size(), P = plan.points.size();
+  const std::size_t C = plan.cases.size();
   LocalDistributor local(options.threads);
   CaseDistributor& dist = options.distributor ? *options.distributor : local;
   const bool root = dist.root();
-  if (root) out.cases.resize(C);
 
-  // 1. Receptance of each configuration at each sweep point (the first
-  // case's study), and the references of Fig. 9 on the reference track: on
-  // the root, before its share of the cases.
+  // 1. Receptance of each configuration at each sweep point (its study
+  // without a sample), and the references of Fig. 9 on the reference track:
+  // on the root, before its share of the cases. The report draws those of
+  // the first point; the others are written only.
   auto receptances = [&] {
     StageClock clock(out, options, "receptance");
-    out.receptance.resize(plan.configurations.size() * P);
-    std::vector<const Case*> first(out.receptance.size(), nullptr);
+    out.receptance.resize(plan.configurations.size());
+    std::vector<std::pair<std::size_t, std::size_t>> points;  // (configuration, point) with cases
     for (const auto& c : plan.cases)
-      if (!first[c.configuration * P + c.point]) first[c.configuration * P + c.point] = &c;
+      if (points.empty() || points.back() != std::pair{c.configuration, c.point}) points.emplace_back(c.configuration, c.point);
     struct Job {
-      const Study* study;
-      std::shared_ptr<const Foundation> foundation;
-      ConfigurationReceptance* result;
-      fs::path file;  ///< empty: not written
+      std::size_t configuration, point;  ///< whose study
+      const char* model;                 ///< a reference's foundation (nullptr: the study's)
+      ConfigurationReceptance* result;   ///< nullptr: written only
+      fs::path file;                     ///< empty: not written
     };
     std::vector<Job> jobs;
-    for (std::size_t i = 0; i < first.size(); ++i) {
-      jobs.push_back({first[i]->study.get(), first[i]->study->require_foundation(), &out.receptance[i],
-                      folder / plan.point_folder(first[i]->configuration, first[i]->point) / "receptance.csv"});
-    }
-    const Study& ref = *first[plan.reference * P]->study;
+    for (const auto& [ci, pi] : points)
+      jobs.push_back({ci, pi, nullptr, pi == 0 ? &out.receptance[ci] : nullptr, folder / plan.point_folder(ci, pi) / "receptance.csv"});
+    const Study ref = plan.point_study(plan.reference, 0);
     if (ref.soil && ref.track && ref.track->sleeper_length_m > 0 && ref.track->sleeper_width_m > 0) {
       out.reference_receptance.reserve(2);
       auto add = [&](const char* model, const char* label) {
-        Parameters params("foundation", {});
         out.reference_receptance.push_back({{}, {}, label});
-        jobs.push_back({&ref, ref.plugin_loader().make_foundation(model, params, ref.plugin_context()), &out.reference_receptance.back(), {}});
+        jobs.push_back({plan.reference, 0, model, &out.reference_receptance.back(), {}});
       };
       if (plan.fitted_reference) add("impedance-fitted", "CLM fitted to the soil (impedance-fitted, 1-100 Hz)");
       if (plan.soil_reference) add("layered-soil", "soil-coupled reference (layered-soil)");
@@ -324,9 +368,13 @@ CampaignResult run_plan(const Plan& plan, const fs::path& folder, const RunOptio
     const int threads = dist.size() > 1 ? 1 : options.threads;
     parallel_for(jobs.size(), worker_count(threads, jobs.size()), Schedule::interleaved, [&](std::size_t n, int) {
       const Job& j = jobs[jobs.size() - 1 - n];
-      const track::TrackModel model(j.study->require_track(), j.foundation);
-      auto& r = *j.result;
-      r.frequency_hz = (j.study->receptance ? *j.study->receptance : ReceptanceConfig{}).frequencies_hz();
+      const Study st = plan.point_study(j.configuration, j.point);
+      Parameters params("foundation", {});
+      const auto foundation = j.model ? st.plugin_loader().make_foundation(j.model, params, st.plugin_context()) : st.require_foundation();
+      const track::TrackModel model(st.require_track(), foundation);
+      ConfigurationReceptance scratch;
+      auto& r = j.result ? *j.result : scratch;
+      r.frequency_hz = (st.receptance ? *st.receptance : ReceptanceConfig{}).frequencies_hz();
       r.receptance = track::track_receptance(model, r.frequency_hz, 1);
       if (!j.file.empty()) {
         fs::create_directories(j.file.parent_path());
@@ -336,22 +384,16 @@ CampaignResult run_plan(const Plan& plan, const fs::path& folder, const RunOptio
     });
   };
 
-  // 2. The cases, whole; those already complete (--resume) are read back.
+  // 2. The cases, whole; those already complete (--resume) are not run.
   std::vector<std::size_t> todo;
-  std::vector<std::uint64_t> hash(C);
-  for (std::size_t i = 0; i < C; ++i) hash[i] = case_hash(plan, i, options.free_field);
+  double sim = 0, ff = 0;  // CPU seconds over the runs
   if (root) {
-      for (std::size_t i = 0; i < C; ++i) {
+    for (std::size_t i = 0; i < C; ++i) {
       if (options.resume) {
-        if (auto record = read_case_marker(folder / plan.cases[i].folder, hash[i])) {
+        if (auto record = read_case_marker(folder / plan.cases[i].folder, case_hash(plan, i, options.free_field))) {
           try {
-            CaseResult c = decode_case(*record);
-            if (!shows_series(plan, i)) {
-              std::vector<double>().swap(c.time_s), std::vector<double>().swap(c.central_force_n);
-              std::vector<double>().swap(c.distribution_n), std::vector<std::vector<double>>().swap(c.velocity_m_s);
-            }
-            c.free_field_built = c.free_field_from_cache = false;  // not in this run
-            out.cases[i] = std::move(c);
+            const CaseResult c = decode_case(*record);
+            sim += c.simulate_s, ff += c.free_field_s;
             ++out.resumed;
             continue;
           } catch (const NumericalError&) {
@@ -362,37 +404,63 @@ CampaignResult run_plan(const Plan& plan, const fs::path& folder, const RunOptio
       todo.push_back(i);
     }
   }
-  FreeFieldModels models(options);
+  // Each worker of this process holds one point's study and one soil set at a time, and one more for the next case.
+  const auto keep = static_cast<std::size_t>(worker_count(options.threads, C)) + 1;
+  FreeFieldModels models(options, keep);
+  PointStudies studies(plan, keep);
   std::mutex m;
   std::vector<double> fraction(C, 1.0);  // of each case; the resumed ones are done
   for (std::size_t i : todo) fraction[i] = 0;
+  double total = static_cast<double>(C - todo.size());
   StageClock clock(out, options, "cases", false);
   auto advance = [&](std::size_t i, double f, bool own) {
-    double total = 0;
+    double now = 0;
     {
       std::lock_guard lock(m);
+      total += f - fraction[i];
       fraction[i] = f;
-      for (double x : fraction) total += x;
+      now = total;
     }
     if (own && options.case_progress) options.case_progress(plan.cases[i].folder, f);
-    clock.report(total / static_cast<double>(C));
+    clock.report(now / static_cast<double>(C));
   };
   auto work = [&](std::size_t i) {
     const Case& k = plan.cases[i];
+    const fs::path dir = folder / k.folder;
     CaseResult c;
     try {
-      run_case(plan, k, folder / k.folder, models, c, [&](double f) { advance(i, f, true); });
-      write_case_marker(folder / k.folder, hash[i], encode_case(c, true));
+      fs::create_directories(dir);
+      // Markers of an earlier run (another hash, or a failure) and a
+      // temporary file left by a process killed while writing one.
+      for (const auto& e : fs::directory_iterator(dir)) {
+        const std::string name = e.path().filename().string();
+        if (name == kCaseMarker || name == kCaseFailure || name.starts_with(std::string(kCaseMarker) + ".tmp-") ||
+            name.starts_with(std::string(kCaseFailure) + ".tmp-"))
+          fs::remove(e.path());
+      }
+      run_case(plan, k, studies.case_study(i), dir, models, c, [&](double f) { advance(i, f, true); });
+      write_case_marker(dir, case_hash(plan, i, options.free_field), encode_case(c, shows_series(plan, i)));
     } catch (const Error& e) {
       c = CaseResult{};
       c.ok = false;
       c.error = one_line(e.what());
     }
     advance(i, 1, true);
-    return encode_case(c, shows_series(plan, i));
+    return encode_case(c, false);
   };
+  // The record of a case just run: counted, and a failure's written to its
+  // folder (a completed case's is in its marker already).
   auto gather = [&](std::size_t i, std::string&& record) {
-    out.cases[i] = decode_case(record);
+    const CaseResult c = decode_case(record);
+    if (!c.ok) {
+      const fs::path dir = folder / plan.cases[i].folder;
+      fs::create_directories(dir);
+      write_case_marker(dir, case_hash(plan, i, options.free_field), record, kCaseFailure);
+      ++out.failed;
+    }
+    out.free_field_models += c.free_field_built ? 1 : 0;
+    out.free_field_cached += c.free_field_from_cache ? 1 : 0;
+    sim += c.simulate_s, ff += c.free_field_s;
     if (fraction[i] < 1) advance(i, 1, false);  // a case of another process
   };
   auto first = [&] {
@@ -402,13 +470,6 @@ CampaignResult run_plan(const Plan& plan, const fs::path& folder, const RunOptio
   dist.run(todo, first, work, gather);
   clock.finish();
   if (root) {
-    for (const auto& c : out.cases) {
-      out.free_field_models += c.free_field_built ? 1 : 0;
-      out.free_field_cached += c.free_field_from_cache ? 1 : 0;
-      out.failed += c.ok ? 0 : 1;
-    }
-    double sim = 0, ff = 0;
-    for (const auto& c : out.cases) sim += c.simulate_s, ff += c.free_field_s;
     out.stages.push_back({"simulation (CPU, sum over runs)", sim});
     out.stages.push_back({"free field (CPU, sum over runs)", ff});
   }

@@ -1,5 +1,6 @@
 // `mpirun -np N railvib study` (docs/mpi.md) against the serial run of the
-// same campaign: the same files, bit for bit, whatever the rank count and
+// same campaign: the same files, bit for bit, whatever the rank count (1:
+// no dispatcher; 2, 3: a dispatcher and workers that ask ahead) and
 // the order the cases finish in; a rank killed mid-campaign ends the job
 // (no rank waits forever) and `--resume` then completes it with the files
 // of the uninterrupted run. Exits 77 (CTest: skipped) without MPI.
@@ -96,14 +97,16 @@ std::size_t markers(const fs::path& dir) {
 
 }  // namespace
 
-TEST_CASE("mpirun -np 2 and -np 3 give the serial run's files, bit for bit", "[bits]") {
+TEST_CASE("mpirun -np 1, -np 2 and -np 3 give the serial run's files, bit for bit", "[bits]") {
   skip_without_mpi();
   ScratchDir dir("mpi-bits");
   const auto study = write_short_campaign(dir.path, "", 3);
   const std::string args = "study '" + study.string() + "' --threads 1" + kOptions + " -o '";
   REQUIRE(shell("'" + std::string(RAILVIB_CLI) + "' " + args + (dir.path / "serial").string() + "'") == 0);
+  REQUIRE(shell(mpirun(1) + args + (dir.path / "one").string() + "'") == 0);  // no dispatcher: the serial path
   REQUIRE(shell(mpirun(2) + args + (dir.path / "two").string() + "'") == 0);
   REQUIRE(shell(mpirun(3) + args + (dir.path / "three").string() + "'") == 0);
+  check_same_files(dir.path / "serial", dir.path / "one");
   check_same_files(dir.path / "serial", dir.path / "two");
   check_same_files(dir.path / "serial", dir.path / "three");
 }

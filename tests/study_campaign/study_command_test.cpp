@@ -9,6 +9,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <railvib/campaign/case_record.hpp>
 #include <railvib/campaign/report.hpp>
 #include <railvib/io/csv.hpp>
 
@@ -268,6 +269,23 @@ TEST_CASE("a run that fails (an explicit integrator diverging on the stiff rail)
   CHECK(stats.row("central_peak_n", "W", "irregular", 0)[4] == 1);
   CHECK(fs::is_regular_file(dir.path / "out" / "report.md"));
   CHECK(slurp(dir.path / "out" / "report.md").find("4 of 8 runs failed") != std::string::npos);
+  // The report read each run's record back from its folder: a failed run's
+  // (case.failed, with its reason), never a completion marker.
+  for (std::size_t i = 0; i < t.rows(); ++i) {
+    const fs::path folder = dir.path / "out" / t.text[t.index("case")][i];
+    const bool rk4 = t.text[t.index("simulation.integrator")][i] == "rk4";
+    CHECK(fs::exists(folder / campaign::kCaseMarker) != rk4);
+    CHECK(fs::exists(folder / campaign::kCaseFailure) == rk4);
+  }
+  // --resume runs the failed runs again (and they fail again), with the same summary.
+  const std::string before = slurp(dir.path / "out" / "summary.csv");
+  const auto again = run_cli("study '" + study.string() + "' --no-plot --f-max 80 --impulse-duration 1 --no-cache --resume '" +
+                                 (dir.path / "out").string() + "'",
+                             dir);
+  INFO(again.err);
+  CHECK(again.exit_code == 3);
+  CHECK(again.out.find("(4 complete before, not run again)") != std::string::npos);
+  CHECK(slurp(dir.path / "out" / "summary.csv") == before);
 }
 
 TEST_CASE("a resumed campaign (--resume) runs again exactly the runs without a complete marker, and gives the uninterrupted run's files") {

@@ -4,16 +4,18 @@
 // railvib is in campaign/mpi/ (built when RAILVIB_WITH_MPI is ON); the rest
 // of the library sees only this header and the CaseDistributor interface.
 //
-// Protocol (MPI_COMM_WORLD, MPI_THREAD_FUNNELED): rank 0's main thread is a
-// dispatcher that polls (MPI_Iprobe, then a 1 ms sleep when idle) for a
-// worker's message "record of the case I finished (none the first time),
-// give me another" and answers with the next case of the list or "stop";
-// rank 0's second thread computes cases from the same list, without MPI.
-// So rank 0 computes too, a worker waits one round trip per case, and the
-// root holds one record per case (the time series only of the cases the
-// report draws). A worker's request and grant are blocking calls (rank 0
-// answers within its ~1 ms polling interval); the barriers, where a rank may
-// wait for a whole case, sleep in MPI_Test loops rather than spin a core.
+// Protocol (MPI_COMM_WORLD, MPI_THREAD_FUNNELED). One rank: no dispatcher,
+// the cases in order on the main thread, as a serial run. More: rank 0's
+// main thread is a dispatcher and its second thread computes cases from the
+// same list, without MPI. A worker keeps one grant in hand: it asks for its
+// next case as it starts one and sends the case's record (no time series:
+// those stay in the case's marker on disk) as it ends; rank 0 answers with
+// the next case of the list or "stop", and, within the last `ranks` cases,
+// holds a request back until the asking worker's record has arrived. As a
+// request waits a whole case for its answer, rank 0 polls (MPI_Iprobe) every
+// 20 ms, every 1 ms only while a worker waits (its first case, the tail). The
+// barriers, where a rank may wait for a whole case, sleep in MPI_Test loops
+// rather than spin a core.
 #include <memory>
 
 #include <railvib/campaign/run.hpp>

@@ -3,8 +3,10 @@
 // configurations (a study file each, plus overrides), the number of rail
 // irregularity samples, whether to add a smooth-rail run, and optional sweeps
 // over any study key. read_plan() expands it into cases and loads and checks
-// every case's study up front, so that a bad file fails before anything runs
-// or is written, at the campaign file's key.
+// every configuration's study at every sweep point up front, so that a bad
+// file fails before anything runs or is written, at the campaign file's key;
+// it keeps none of them (a case loads its study again when it runs), so a
+// plan's memory is a few dozen bytes per case.
 //
 //   format = 1
 //   title = "…"
@@ -21,7 +23,7 @@
 //   [sweep]
 //   vehicle.speed_kmh = [200, 250, 300]   any study key, crossed with the seeds
 #include <filesystem>
-#include <memory>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -58,7 +60,6 @@ struct Case {
   std::size_t point = 0;          ///< index of the sweep point (0 without a sweep)
   Sample sample;
   std::string folder;             ///< relative output folder, e.g. "A", "A/seed_2", "A-speed_kmh_250/smooth"
-  std::shared_ptr<const Study> study;  ///< loaded and checked, sample applied
 };
 
 struct Plan {
@@ -75,11 +76,23 @@ struct Plan {
   /// sweep varying slowest; one empty point without a sweep.
   std::vector<std::vector<std::size_t>> points;
   std::vector<Case> cases;  ///< configuration-major, then point, then samples (smooth last)
+  std::vector<std::string> overrides;  ///< --set, applied to every configuration's study
+  /// Per configuration and point [configuration · points + point]: a digest
+  /// of its checked study as TOML (case_record.hpp, the case hash).
+  std::vector<std::uint64_t> study_digests;
 
   /// Folder of a configuration at a sweep point ("A", "A-speed_kmh_250").
   [[nodiscard]] std::string point_folder(std::size_t configuration, std::size_t point) const;
   /// "speed_kmh = 250, …" for a point ("" without a sweep).
   [[nodiscard]] std::string point_label(std::size_t point) const;
+  /// The --set list of a configuration at a point: its own, the plan's, the sweep values.
+  [[nodiscard]] std::vector<std::string> point_overrides(std::size_t configuration, std::size_t point) const;
+  /// The study of a configuration at a point, loaded again (read_plan checked it).
+  [[nodiscard]] Study point_study(std::size_t configuration, std::size_t point) const;
+  /// The study of case `i`: its point's study with its sample applied.
+  [[nodiscard]] Study case_study(std::size_t i) const;
+  /// `study` (a point's) with the sample of case `i` applied.
+  void apply_sample(std::size_t i, Study& study) const;
 };
 
 /// Reads a campaign file (or a plain study file: one configuration, named by

@@ -10,7 +10,10 @@
 // cases, each whole (simulation, free field, analysis, its files and its
 // completion marker, case_record.hpp) on one worker: the cases are shared
 // among `threads` workers of this process, or among MPI ranks by a
-// CaseDistributor (docs/mpi.md). A case's numbers depend on nothing but the
+// CaseDistributor (docs/mpi.md). The process that gathers streams each
+// record to disk (a failed case's into its folder's case.failed, the others
+// are in their completion markers) and keeps none: memory per process does
+// not grow with the campaign. A case's numbers depend on nothing but the
 // case, so they are the same, bit for bit, for any thread or rank count and
 // any completion order. The soil transfer functions (the free field's costly
 // part) are built once per distinct site and record shape in each process
@@ -107,9 +110,11 @@ struct ConfigurationReceptance {
   std::string label;  ///< for a reference: its legend
 };
 
+/// What a run keeps in memory: the receptances the report draws, counts and
+/// timings. The cases' records are on disk, in their folders' markers
+/// (case_record.hpp: read_case_record), written as each case finished.
 struct CampaignResult {
-  std::vector<CaseResult> cases;                   ///< as plan.cases
-  std::vector<ConfigurationReceptance> receptance;  ///< [configuration · points + point]
+  std::vector<ConfigurationReceptance> receptance;  ///< [configuration], at the first sweep point (the others: files only)
   /// The reference configuration's track on the CLM fitted to its soil and,
   /// when the plan asks, on the exact layered soil (paper Fig. 9).
   std::vector<ConfigurationReceptance> reference_receptance;
@@ -135,9 +140,9 @@ struct CampaignResult {
 /// track when that leaves fewer than 3.
 [[nodiscard]] std::pair<int, int> nominal_sleepers(const track::TrackConfig& t);
 
-/// Runs every case of `plan`, writing its files under `folder`. On the root
-/// (and without a distributor) the result holds every case; elsewhere only
-/// the stages.
+/// Runs every case of `plan`, writing its files and its marker under
+/// `folder`. On the root (and without a distributor) the result holds the
+/// counts and the receptances; elsewhere only the stages.
 [[nodiscard]] CampaignResult run_plan(const Plan& plan, const std::filesystem::path& folder, const RunOptions& options = {});
 
 }  // namespace railvib::campaign
