@@ -37,15 +37,19 @@ printf 'mpirun -np 2     : %6.2f s wall, throughput x%.2f of -np 1, x%.2f of ser
   "$(echo "$np1 / $np2" | bc -l)" "$(echo "$serial / $np2" | bc -l)"
 grep 'railvib mpi' "$work/np2.err" || true
 # Rank 0's computing per case beside its dispatcher: a campaign of equal
-# cases (C.toml, 2 × SEEDS samples and the smooth run), -np 1 (no
-# dispatcher: the serial path) against each rank of -np 2.
+# cases (C.toml, 4 × SEEDS samples and the smooth run), -np 1 (no
+# dispatcher: the serial path) against each rank of -np 2, in thread CPU
+# seconds (which the machine's other jobs inflate less than wall time).
 equal=(study "$root/examples/thalys-mevergnies/C.toml" --threads 1 --no-plot --quiet)
 "$railvib" "${equal[@]}" --seeds 1 -o "$work/warm-c" >/dev/null
-equal+=(--seeds $((2 * seeds)))
+equal+=(--seeds $((4 * seeds)))
 for n in 1 2; do
   RAILVIB_MPI_STATS=1 mpirun -np $n "$railvib" "${equal[@]}" -o "$work/equal$n" >/dev/null 2>"$work/equal$n.err"
-  sed -n 's/.*rank \([0-9]*\): \([0-9]*\) cases, \([0-9.]*\) s computing.*/\1 \2 \3/p' "$work/equal$n.err" |
-    while read -r rank k s; do printf 'equal cases, -np %s, rank %s: %2s cases, %.4f s computing per case\n' "$n" "$rank" "$k" "$(echo "$s / $k" | bc -l)"; done
-  grep -h 'in MPI' "$work/equal$n.err" || true
+  sed -n 's/.*rank \([0-9]*\): \([0-9]*\) cases, \([0-9.]*\) s computing (\([0-9.]*\) s CPU).*/\1 \2 \3 \4/p' "$work/equal$n.err" |
+    while read -r rank k s c; do
+      printf 'equal cases, -np %s, rank %s: %2s cases, %.4f s wall, %.4f s CPU per case\n' "$n" "$rank" "$k" "$(echo "$s / $k" | bc -l)" \
+        "$(echo "$c / $k" | bc -l)"
+    done
+  grep -h 'railvib mpi' "$work/equal$n.err" || true
 done
 echo "load after: $(cut -d' ' -f1-3 /proc/loadavg)"

@@ -1,5 +1,6 @@
 // The cases of a campaign over MPI ranks (campaign/mpi.hpp, docs/mpi.md).
 #include <mpi.h>
+#include <time.h>
 
 #include <algorithm>
 #include <atomic>
@@ -28,8 +29,16 @@ constexpr int kTagRecord = 3;   // worker → root: [u64 case][its record]
 constexpr std::uint64_t kNone = ~std::uint64_t{0};
 constexpr auto kIdle = std::chrono::milliseconds(1);       // the barriers' sleep
 constexpr auto kPoll = std::chrono::milliseconds(20);      // rank 0: every worker has its next case in hand
-constexpr auto kPollTail = std::chrono::milliseconds(1);   // rank 0: a worker waits for an answer
+constexpr auto kPollTail = std::chrono::milliseconds(2);   // rank 0: a worker waits (or soon will) for an answer
 using Clock = std::chrono::steady_clock;
+
+// CPU seconds of the calling thread (RAILVIB_MPI_STATS: computing on a
+// shared machine is compared by CPU time, which other jobs do not inflate).
+double thread_cpu_s() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
 
 void check(int rc, const char* what) {
   if (rc != MPI_SUCCESS) throw NumericalError(std::string("MPI: ") + what + " failed");
@@ -81,10 +90,11 @@ class MpiDistributor final : public CaseDistributor {
       // this thread, exactly as a serial run on one thread.
       first();
       const auto t0 = Clock::now();
+      const double cpu0 = thread_cpu_s();
       for (std::size_t i : todo) gather(i, work(i));
       if (std::getenv("RAILVIB_MPI_STATS"))
-        std::fprintf(stderr, "railvib mpi: rank 0: %zu cases, %.6f s computing; no other ranks\n", todo.size(),
-                     std::chrono::duration<double>(Clock::now() - t0).count());
+        std::fprintf(stderr, "railvib mpi: rank 0: %zu cases, %.6f s computing (%.6f s CPU); no other ranks\n", todo.size(),
+                     std::chrono::duration<double>(Clock::now() - t0).count(), thread_cpu_s() - cpu0);
     } else if (rank_ == 0) {
       dispatch(todo, first, work, gather);
     } else {
@@ -99,12 +109,13 @@ class MpiDistributor final : public CaseDistributor {
   void serve(const std::function<std::string(std::size_t)>& work) {
     // RAILVIB_MPI_STATS: each worker prints its cases and its time in MPI
     // (sending records, waiting for a grant) at the end (benchmarks/mpi_throughput.sh).
-    double in_mpi_s = 0, working_s = 0;
+    double in_mpi_s = 0, working_s = 0, working_cpu_s = 0, longest_s = 0;
     std::size_t cases = 0, bytes = 0;
     auto timed = [&](auto&& f) {
       const auto t0 = Clock::now();
       f();
-      in_mpi_s += std::chrono::duration<double>(Clock::now() - t0).count();
+      const double took = std::chrono::duration<double>(Clock::now() - t0).count();
+      in_mpi_s += took, longest_s = std::max(longest_s, took);
     };
     std::uint64_t current = kNone;
     timed([&] {
@@ -114,14 +125,17 @@ class MpiDistributor final : public CaseDistributor {
     std::string message;
     while (current != kNone) {
       std::uint64_t next = kNone;
-      MPI_Request ask[2];
+      MPI_Request ask;
       timed([&] {
-        check(MPI_Isend(&current, 1, MPI_UINT64_T, 0, kTagRequest, MPI_COMM_WORLD, &ask[0]), "MPI_Isend");
-        check(MPI_Irecv(&next, 1, MPI_UINT64_T, 0, kTagGrant, MPI_COMM_WORLD, &ask[1]), "MPI_Irecv");
+        // A blocking send (8 bytes: eager, it returns at once) so that the
+        // request is on its way now, not at this rank's next MPI call.
+        check(MPI_Send(&current, 1, MPI_UINT64_T, 0, kTagRequest, MPI_COMM_WORLD), "MPI_Send");
+        check(MPI_Irecv(&next, 1, MPI_UINT64_T, 0, kTagGrant, MPI_COMM_WORLD, &ask), "MPI_Irecv");
       });
       const auto t0 = Clock::now();
+      const double cpu0 = thread_cpu_s();
       const std::string record = work(static_cast<std::size_t>(current));
-      working_s += std::chrono::duration<double>(Clock::now() - t0).count();
+      working_s += std::chrono::duration<double>(Clock::now() - t0).count(), working_cpu_s += thread_cpu_s() - cpu0;
       ++cases;
       if (record.size() > static_cast<std::size_t>(INT32_MAX) - sizeof current) throw NumericalError("MPI: a case record over 2 GB");
       message.resize(sizeof current);
@@ -129,14 +143,17 @@ class MpiDistributor final : public CaseDistributor {
       message += record;
       timed([&] {
         check(MPI_Send(message.data(), static_cast<int>(message.size()), MPI_BYTE, 0, kTagRecord, MPI_COMM_WORLD), "MPI_Send");
-        check(MPI_Waitall(2, ask, MPI_STATUSES_IGNORE), "MPI_Waitall");
+        check(MPI_Wait(&ask, MPI_STATUS_IGNORE), "MPI_Wait");
       });
       bytes += message.size() + sizeof current;
       current = next;
     }
     if (std::getenv("RAILVIB_MPI_STATS"))
-      std::fprintf(stderr, "railvib mpi: rank %d: %zu cases, %.6f s computing, %.6f s in MPI (%.3f ms per case), %zu bytes sent\n", rank_,
-                   cases, working_s, in_mpi_s, cases ? 1e3 * in_mpi_s / static_cast<double>(cases) : 0.0, bytes);
+      std::fprintf(stderr,
+                   "railvib mpi: rank %d: %zu cases, %.6f s computing (%.6f s CPU), %.6f s in MPI (%.3f ms per case, longest wait %.3f ms), "
+                   "%zu bytes sent\n",
+                   rank_, cases, working_s, working_cpu_s, in_mpi_s, cases ? 1e3 * in_mpi_s / static_cast<double>(cases) : 0.0,
+                   1e3 * longest_s, bytes);
   }
 
   // The root: its main thread answers the workers; a second thread computes.
@@ -162,15 +179,17 @@ class MpiDistributor final : public CaseDistributor {
     std::deque<std::pair<std::size_t, std::string>> local;  // records of the root's own cases
     bool computing = true;
     std::exception_ptr failure;
-    double computing_s = 0;  // the root's own cases (RAILVIB_MPI_STATS)
+    double computing_s = 0, computing_cpu_s = 0;  // the root's own cases (RAILVIB_MPI_STATS)
     std::size_t computed = 0;
     std::thread compute([&] {
       try {
         first();
         for (std::uint64_t i; (i = take()) != kNone;) {
           const auto t0 = Clock::now();
+          const double cpu0 = thread_cpu_s();
           std::string record = work(static_cast<std::size_t>(i));
           computing_s += std::chrono::duration<double>(Clock::now() - t0).count(), ++computed;
+          computing_cpu_s += thread_cpu_s() - cpu0;
           std::lock_guard lock(m);
           local.emplace_back(static_cast<std::size_t>(i), std::move(record));
           wake.notify_one();
@@ -191,6 +210,7 @@ class MpiDistributor final : public CaseDistributor {
     std::string buffer;
     double serving_s = 0, fastest_s = HUGE_VAL;  // receiving, granting, gathering the workers' records (RAILVIB_MPI_STATS)
     std::size_t served = 0, polls = 0;
+    const double dispatcher_cpu0 = thread_cpu_s();
     auto grant = [&](int to) {
       const std::uint64_t g = take();
       check(MPI_Send(&g, 1, MPI_UINT64_T, to, kTagGrant, MPI_COMM_WORLD), "MPI_Send");
@@ -251,9 +271,9 @@ class MpiDistributor final : public CaseDistributor {
     compute.join();
     if (std::getenv("RAILVIB_MPI_STATS"))
       std::fprintf(stderr,
-                   "railvib mpi: rank 0: %zu cases, %.6f s computing; %zu records of other ranks, %.6f s serving them (%.3f ms per "
-                   "record, fastest %.3f ms), %zu polls\n",
-                   computed, computing_s, served, serving_s, served ? 1e3 * serving_s / static_cast<double>(served) : 0.0, served ? 1e3 * fastest_s : 0.0, polls);
+                   "railvib mpi: rank 0: %zu cases, %.6f s computing (%.6f s CPU); dispatcher %.6f s CPU, %zu polls; %zu records of "
+                   "other ranks, %.6f s serving them (%.3f ms per record, fastest %.3f ms)\n",
+                   computed, computing_s, computing_cpu_s, thread_cpu_s() - dispatcher_cpu0, polls, served, serving_s, served ? 1e3 * serving_s / static_cast<double>(served) : 0.0, served ? 1e3 * fastest_s : 0.0);
     if (failure) std::rethrow_exception(failure);
   }
 

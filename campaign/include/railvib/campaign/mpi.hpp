@@ -13,7 +13,7 @@
 // the next case of the list or "stop", and, within the last `ranks` cases,
 // holds a request back until the asking worker's record has arrived. As a
 // request waits a whole case for its answer, rank 0 polls (MPI_Iprobe) every
-// 20 ms, every 1 ms only while a worker waits (its first case, the tail). The
+// 20 ms, every 2 ms only while a worker waits (its first case, the tail). The
 // barriers, where a rank may wait for a whole case, sleep in MPI_Test loops
 // rather than spin a core.
 #include <memory>
