@@ -393,9 +393,12 @@ CampaignResult run_plan(const Plan& plan, const fs::path& folder, const RunOptio
         if (auto record = read_case_marker(folder / plan.cases[i].folder, case_hash(plan, i, options.free_field))) {
           try {
             const CaseResult c = decode_case(*record);
-            sim += c.simulate_s, ff += c.free_field_s;
-            ++out.resumed;
-            continue;
+            // A run the report now draws (a reordered sweep) needs the time series its marker may lack.
+            if (!shows_series(plan, i) || !c.time_s.empty()) {
+              sim += c.simulate_s, ff += c.free_field_s;
+              ++out.resumed;
+              continue;
+            }
           } catch (const NumericalError&) {
             // a corrupt marker: the case runs again
           }

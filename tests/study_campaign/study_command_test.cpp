@@ -245,7 +245,7 @@ TEST_CASE("a speed sweep on a smooth rail: the quasi-static peak ground force ha
   }
 }
 
-TEST_CASE("a run that fails (an explicit integrator diverging on the stiff rail) is listed with its reason; the others go on") {
+TEST_CASE("a run that fails (an explicit integrator diverging on the stiff rail) is listed with its reason, and the others go on") {
   // RK4 at dt = 0.5 ms is far outside its stability limit (ω·dt < 2.8) for
   // the rail's bending modes of one element per 0.6 m bay: it must diverge.
   ScratchDir dir("study-fail");
@@ -320,4 +320,27 @@ TEST_CASE("a resumed campaign (--resume) runs again exactly the runs without a c
                              dir);
   CHECK(again.exit_code == 0);
   CHECK(again.out.find("complete before") == std::string::npos);
+}
+
+TEST_CASE("a sweep reordered before --resume: the runs the figures now draw run again, and the figures are those of a fresh run") {
+  // A marker keeps the time series only for the runs the report draws (the
+  // first sweep point's); reversing the sweep puts other runs there, with
+  // the same folders and hashes.
+  ScratchDir dir("study-resume-order");
+  write_short_campaign(dir.path, "[sweep]\nvehicle.speed_kmh = [180, 216]\n", 1);
+  const fs::path study = dir.path / "study.toml";
+  const std::string options = " --no-plot --f-max 80 --impulse-duration 1 --no-cache";
+  REQUIRE(run_cli("study '" + study.string() + "'" + options + " -o '" + (dir.path / "out").string() + "'", dir).exit_code == 0);
+  std::string text = slurp(study);
+  text.replace(text.find("[180, 216]"), 10, "[216, 180]");
+  write_text(study, text);
+  const auto r = run_cli("study '" + study.string() + "'" + options + " --resume '" + (dir.path / "out").string() + "'", dir);
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  CHECK(r.out.find("(4 complete before, not run again)") != std::string::npos);  // 8 runs, the 4 at 216 km/h drawn now
+  REQUIRE(run_cli("study '" + study.string() + "'" + options + " -o '" + (dir.path / "fresh").string() + "'", dir).exit_code == 0);
+  for (const char* f : {"figures/fig13b_central_force.csv", "figures/fig15_velocity.csv", "figures/fig13a_load_distribution.csv", "summary.csv"}) {
+    INFO(f);
+    CHECK(slurp(dir.path / "out" / f) == slurp(dir.path / "fresh" / f));
+  }
 }
