@@ -123,6 +123,7 @@ class MpiDistributor final : public CaseDistributor {
       check(MPI_Recv(&current, 1, MPI_UINT64_T, 0, kTagGrant, MPI_COMM_WORLD, MPI_STATUS_IGNORE), "MPI_Recv");
     });
     std::string message;
+    MPI_Request sent = MPI_REQUEST_NULL;  // the last record (non-blocking: a large one must not wait for rank 0's poll)
     while (current != kNone) {
       std::uint64_t next = kNone;
       MPI_Request ask;
@@ -138,16 +139,18 @@ class MpiDistributor final : public CaseDistributor {
       working_s += std::chrono::duration<double>(Clock::now() - t0).count(), working_cpu_s += thread_cpu_s() - cpu0;
       ++cases;
       if (record.size() > static_cast<std::size_t>(INT32_MAX) - sizeof current) throw NumericalError("MPI: a case record over 2 GB");
+      timed([&] { check(MPI_Wait(&sent, MPI_STATUS_IGNORE), "MPI_Wait"); });  // sent a case ago
       message.resize(sizeof current);
       std::memcpy(message.data(), &current, sizeof current);
       message += record;
       timed([&] {
-        check(MPI_Send(message.data(), static_cast<int>(message.size()), MPI_BYTE, 0, kTagRecord, MPI_COMM_WORLD), "MPI_Send");
+        check(MPI_Isend(message.data(), static_cast<int>(message.size()), MPI_BYTE, 0, kTagRecord, MPI_COMM_WORLD, &sent), "MPI_Isend");
         check(MPI_Wait(&ask, MPI_STATUS_IGNORE), "MPI_Wait");
       });
       bytes += message.size() + sizeof current;
       current = next;
     }
+    timed([&] { check(MPI_Wait(&sent, MPI_STATUS_IGNORE), "MPI_Wait"); });
     if (std::getenv("RAILVIB_MPI_STATS"))
       std::fprintf(stderr,
                    "railvib mpi: rank %d: %zu cases, %.6f s computing (%.6f s CPU), %.6f s in MPI (%.3f ms per case, longest wait %.3f ms), "
