@@ -9,6 +9,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <railvib/campaign/case_record.hpp>
 #include <railvib/campaign/report.hpp>
 #include <railvib/io/csv.hpp>
 
@@ -244,7 +245,7 @@ TEST_CASE("a speed sweep on a smooth rail: the quasi-static peak ground force ha
   }
 }
 
-TEST_CASE("a run that fails (an explicit integrator diverging on the stiff rail) is listed with its reason; the others go on") {
+TEST_CASE("a run that fails (an explicit integrator diverging on the stiff rail) is listed with its reason, and the others go on") {
   // RK4 at dt = 0.5 ms is far outside its stability limit (ω·dt < 2.8) for
   // the rail's bending modes of one element per 0.6 m bay: it must diverge.
   ScratchDir dir("study-fail");
@@ -268,6 +269,23 @@ TEST_CASE("a run that fails (an explicit integrator diverging on the stiff rail)
   CHECK(stats.row("central_peak_n", "W", "irregular", 0)[4] == 1);
   CHECK(fs::is_regular_file(dir.path / "out" / "report.md"));
   CHECK(slurp(dir.path / "out" / "report.md").find("4 of 8 runs failed") != std::string::npos);
+  // The report read each run's record back from its folder: a failed run's
+  // (case.failed, with its reason), never a completion marker.
+  for (std::size_t i = 0; i < t.rows(); ++i) {
+    const fs::path folder = dir.path / "out" / t.text[t.index("case")][i];
+    const bool rk4 = t.text[t.index("simulation.integrator")][i] == "rk4";
+    CHECK(fs::exists(folder / campaign::kCaseMarker) != rk4);
+    CHECK(fs::exists(folder / campaign::kCaseFailure) == rk4);
+  }
+  // --resume runs the failed runs again (and they fail again), with the same summary.
+  const std::string before = slurp(dir.path / "out" / "summary.csv");
+  const auto again = run_cli("study '" + study.string() + "' --no-plot --f-max 80 --impulse-duration 1 --no-cache --resume '" +
+                                 (dir.path / "out").string() + "'",
+                             dir);
+  INFO(again.err);
+  CHECK(again.exit_code == 3);
+  CHECK(again.out.find("(4 complete before, not run again)") != std::string::npos);
+  CHECK(slurp(dir.path / "out" / "summary.csv") == before);
 }
 
 TEST_CASE("a resumed campaign (--resume) runs again exactly the runs without a complete marker, and gives the uninterrupted run's files") {
@@ -302,4 +320,27 @@ TEST_CASE("a resumed campaign (--resume) runs again exactly the runs without a c
                              dir);
   CHECK(again.exit_code == 0);
   CHECK(again.out.find("complete before") == std::string::npos);
+}
+
+TEST_CASE("a sweep reordered before --resume: the runs the figures now draw run again, and the figures are those of a fresh run") {
+  // A marker keeps the time series only for the runs the report draws (the
+  // first sweep point's); reversing the sweep puts other runs there, with
+  // the same folders and hashes.
+  ScratchDir dir("study-resume-order");
+  write_short_campaign(dir.path, "[sweep]\nvehicle.speed_kmh = [180, 216]\n", 1);
+  const fs::path study = dir.path / "study.toml";
+  const std::string options = " --no-plot --f-max 80 --impulse-duration 1 --no-cache";
+  REQUIRE(run_cli("study '" + study.string() + "'" + options + " -o '" + (dir.path / "out").string() + "'", dir).exit_code == 0);
+  std::string text = slurp(study);
+  text.replace(text.find("[180, 216]"), 10, "[216, 180]");
+  write_text(study, text);
+  const auto r = run_cli("study '" + study.string() + "'" + options + " --resume '" + (dir.path / "out").string() + "'", dir);
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  CHECK(r.out.find("(4 complete before, not run again)") != std::string::npos);  // 8 runs, the 4 at 216 km/h drawn now
+  REQUIRE(run_cli("study '" + study.string() + "'" + options + " -o '" + (dir.path / "fresh").string() + "'", dir).exit_code == 0);
+  for (const char* f : {"figures/fig13b_central_force.csv", "figures/fig15_velocity.csv", "figures/fig13a_load_distribution.csv", "summary.csv"}) {
+    INFO(f);
+    CHECK(slurp(dir.path / "out" / f) == slurp(dir.path / "fresh" / f));
+  }
 }
