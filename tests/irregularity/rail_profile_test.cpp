@@ -84,7 +84,7 @@ TEST_CASE("Local defects add a smooth cosine bump or dip", "[irregularity]") {
   CHECK(p.height(10.6) == 0.0);
 }
 
-TEST_CASE("A measured profile is read and interpolated; bad files are refused", "[irregularity]") {
+TEST_CASE("A measured profile is read and interpolated, and bad files are refused", "[irregularity]") {
   testing::ScratchDir tmp("profile");
   const auto f = tmp.path / "profile.csv";
   {
