@@ -15,9 +15,9 @@
 
 #include <railvib/coupled/simulation.hpp>
 #include <railvib/study/study.hpp>
-#include <railvib/irregularity/irregularity_config.hpp>
 
 #include "support/cli_runner.hpp"
+#include "support/study_system.hpp"
 
 using namespace railvib;
 using Catch::Matchers::Contains;
@@ -122,18 +122,9 @@ TEST_CASE("A stage that does not converge names the time and the DOF", "[coupled
 
 TEST_CASE("A NaN reaching the structured step is named with its time, its DOF and a hint", "[coupled][fast]") {
   const Study study = parse_study(slurp_file(kPowerCar), kPowerCar, {});
-  const auto& v = *study.vehicle;
-  vehicle::VehicleModelOptions options;
-  options.speed_m_s = v.speed_m_s;
-  coupled::CoupledSystem system(std::make_shared<const vehicle::VehicleModel>(build_vehicle_model(v.composition, v.model, options)),
-                                std::make_shared<const track::TrackModel>(study.require_track(), study.require_foundation()),
-                                irregularity::make_rail_profile(*study.irregularity, -200, 100), v.hertz_constant_n_m1_5,
-                                v.speed_m_s, 5.0);
+  coupled::CoupledSystem system = testing::coupled_system_of(study);
   auto error_after_poisoning = [&](int dof) {
-    IntegratorState s{0.0, Eigen::VectorXd::Zero(system.size()), Eigen::VectorXd::Zero(system.size()),
-                      Eigen::VectorXd::Zero(system.size())};
-    for (int w = 0; w < system.wheelsets(); ++w) s.q[system.wheel_dof(w)] = system.surface_height(w, 0.0) - 1e-5;
-    coupled::solve_static_equilibrium(system, 0.0, s.q);
+    IntegratorState s = testing::static_start(system);
     const auto stepper = study.plugin_loader().make_integrator("newmark", study.simulation->integrator_parameters);
     stepper->initialize(system, s, 1e-4);
     std::string why;

@@ -14,9 +14,9 @@
 
 #include <railvib/coupled/simulation.hpp>
 #include <railvib/study/study.hpp>
-#include <railvib/irregularity/irregularity_config.hpp>
 
 #include "support/cli_runner.hpp"
+#include "support/study_system.hpp"
 #define RAILVIB_COUNT_MALLOC 1
 #include "support/allocation_counter.hpp"
 
@@ -36,20 +36,8 @@ TEST_CASE("Steps of the coupled system allocate nothing", "[coupled][allocation]
     std::ostringstream step;
     step << "simulation.dt=" << dt;
     const Study study = parse_study(text.str(), file, {std::string("simulation.integrator=") + integrator, step.str()});
-    const auto& v = *study.vehicle;
-    vehicle::VehicleModelOptions options;
-    options.speed_m_s = v.speed_m_s;
-    coupled::CoupledSystem system(std::make_shared<const vehicle::VehicleModel>(build_vehicle_model(v.composition, v.model, options)),
-                                  std::make_shared<const track::TrackModel>(study.require_track(), study.require_foundation()),
-                                  irregularity::make_rail_profile(*study.irregularity, -200, 100), v.hertz_constant_n_m1_5,
-                                  v.speed_m_s, 5.0);
-    // From the suspensions unstressed and every wheel 10 µm into the rail
-    // (a contact stiffness to start from): the static equilibrium's damped
-    // Newton takes it from there.
-    IntegratorState s{0.0, Eigen::VectorXd::Zero(system.size()), Eigen::VectorXd::Zero(system.size()),
-                      Eigen::VectorXd::Zero(system.size())};
-    for (int w = 0; w < system.wheelsets(); ++w) s.q[system.wheel_dof(w)] = system.surface_height(w, 0.0) - 1e-5;
-    coupled::solve_static_equilibrium(system, 0.0, s.q);
+    coupled::CoupledSystem system = testing::coupled_system_of(study);
+    IntegratorState s = testing::static_start(system);
     const auto stepper = study.plugin_loader().make_integrator(integrator, study.simulation->integrator_parameters);
     stepper->initialize(system, s, dt);
     std::string why;

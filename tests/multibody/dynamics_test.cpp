@@ -24,6 +24,21 @@ constexpr double kG = 9.81;
 struct Top {
   double m = 2.0, l = 0.3, A0 = 0.05, C = 0.08;
   double A() const { return A0 + m * l * l; }  // about the fixed point
+  // Lagrange's equations by hand, with T = ½A(θ̇² + ψ̇² sin²θ) + ½C(φ̇ + ψ̇ cos θ)²
+  // and V = m g l cos θ.
+  struct Equations {
+    Eigen::Matrix3d M;
+    Eigen::Vector3d h, g;
+  };
+  Equations by_hand(const Eigen::Vector3d& q, const Eigen::Vector3d& qd) const {
+    const double s = std::sin(q[1]), c = std::cos(q[1]), psid = qd[0], thd = qd[1], w3 = qd[2] + psid * c;
+    Equations e;
+    e.M << A() * s * s + C * c * c, 0, C * c, 0, A(), 0, C * c, 0, C;
+    e.h = {2 * A() * psid * thd * s * c - C * c * psid * thd * s - C * w3 * thd * s,
+           -A() * psid * psid * s * c + C * w3 * psid * s, -C * psid * thd * s};
+    e.g = {0, m * kG * l * s, 0};
+    return e;
+  }
   Model model() const {
     ModelBuilder b(3);
     const double len = l;
@@ -44,19 +59,11 @@ TEST_CASE("heavy symmetric top: M and h equal Lagrange's equations by hand") {
   Workspace ws(model);
   const Eigen::Vector3d q(0.4, 0.7, -1.2), qd(1.3, -0.8, 5.0);
   evaluate(model, ws, q, qd, 0.0);
-  const double A = top.A(), C = top.C, s = std::sin(q[1]), c = std::cos(q[1]);
-  const double psid = qd[0], thd = qd[1];
-  const double w3 = qd[2] + psid * c;
-  // T = ½A(θ̇² + ψ̇² sin²θ) + ½C(φ̇ + ψ̇ cos θ)², V = m g l cos θ.
-  Eigen::Matrix3d M_ref;
-  M_ref << A * s * s + C * c * c, 0, C * c, 0, A, 0, C * c, 0, C;
-  const Eigen::Vector3d h_ref(2 * A * psid * thd * s * c - C * c * psid * thd * s - C * w3 * thd * s,
-                              -A * psid * psid * s * c + C * w3 * psid * s, -C * psid * thd * s);
-  const Eigen::Vector3d g_ref(0, top.m * kG * top.l * s, 0);
+  const auto ref = top.by_hand(q, qd);
   // O(1) quantities from a few dozen operations: round-off only.
-  CHECK((Eigen::MatrixXd(ws.M) - M_ref).norm() < 1e-13);
-  CHECK((ws.h - h_ref).norm() < 1e-12);
-  CHECK((ws.g - g_ref).norm() < 1e-12);
+  CHECK((Eigen::MatrixXd(ws.M) - ref.M).norm() < 1e-13);
+  CHECK((ws.h - ref.h).norm() < 1e-12);
+  CHECK((ws.g - ref.g).norm() < 1e-12);
 }
 
 TEST_CASE("heavy symmetric top: residual() is Lagrange's M q̈ + h − g without forming M") {
@@ -64,18 +71,11 @@ TEST_CASE("heavy symmetric top: residual() is Lagrange's M q̈ + h − g without
   const Model model = top.model();
   Workspace ws(model);
   const Eigen::Vector3d q(0.4, 0.7, -1.2), qd(1.3, -0.8, 5.0), qdd(-2.1, 0.6, 3.3);
-  const double A = top.A(), C = top.C, s = std::sin(q[1]), c = std::cos(q[1]);
-  const double psid = qd[0], thd = qd[1];
-  const double w3 = qd[2] + psid * c;
-  Eigen::Matrix3d M_ref;
-  M_ref << A * s * s + C * c * c, 0, C * c, 0, A, 0, C * c, 0, C;
-  const Eigen::Vector3d h_ref(2 * A * psid * thd * s * c - C * c * psid * thd * s - C * w3 * thd * s,
-                              -A * psid * psid * s * c + C * w3 * psid * s, -C * psid * thd * s);
-  const Eigen::Vector3d g_ref(0, top.m * kG * top.l * s, 0);
+  const auto ref = top.by_hand(q, qd);
   Eigen::VectorXd r(3);
   residual(model, ws, q, qd, qdd, 0.0, r);
   // O(1) quantities from a few dozen operations: round-off only.
-  CHECK((r - (M_ref * qdd + h_ref - g_ref)).norm() < 1e-12);
+  CHECK((r - (ref.M * qdd + ref.h - ref.g)).norm() < 1e-12);
 }
 
 TEST_CASE("heavy symmetric top: steady precession satisfies the equations with q̈ = 0") {
