@@ -59,8 +59,8 @@ void body_kinematics(const Body& b, State<S>& st, BodyState<S>& out) {
     Rdd.m[i] = T.R.m[i].duu;
   }
   out.R = R;
-  // A body that only translates (a bouncing wheelset) has a constant R: its
-  // angular terms are zero and need no products.
+  // A rotation that does not move (a constant one, written as a product)
+  // has zero angular terms and needs no products.
   bool rotates = false;
   for (std::size_t i = 0; i < 9 && !rotates; ++i) {
     const auto& x = T.R.m[i];
@@ -214,10 +214,6 @@ void assemble(const Model& model, State<S>& st, double* mass) {
 /// Φ_Gi ω̇ + ω × Φ_Gi ω = R (I ω̇_b + ω_b × I ω_b) with x_b = Rᵀ x.
 void project_residual(const Model& model, const State<double>& st, const double* qdd, double* r) {
   std::fill(r, r + model.dofs(), 0.0);
-  const auto to_body = [](const Mat3<double>& R, const Vec3<double>& x) {
-    return Vec3<double>{R(0, 0) * x.x + R(1, 0) * x.y + R(2, 0) * x.z, R(0, 1) * x.x + R(1, 1) * x.y + R(2, 1) * x.z,
-                        R(0, 2) * x.x + R(1, 2) * x.y + R(2, 2) * x.z};
-  };
   for (int i = 0; i < model.body_count(); ++i) {
     const Body& b = model.body(i);
     const auto ii = static_cast<std::size_t>(i);
@@ -225,12 +221,6 @@ void project_residual(const Model& model, const State<double>& st, const double*
     const std::size_t n = b.coordinates.size();
     const auto off = static_cast<std::size_t>(b.partial_offset);
     Vec3<double> a = bs.a_bias, alpha = bs.alpha_bias;
-    if (b.translation_only) {  // θ = 0: the moments do no virtual work
-      for (std::size_t k = 0; k < n; ++k) a += st.d[off + k] * qdd[b.coordinates[k]];
-      const Vec3<double> f_lin = a * b.mass_kg - st.force[ii];
-      for (std::size_t k = 0; k < n; ++k) r[b.coordinates[k]] += dot(st.d[off + k], f_lin);
-      continue;
-    }
     for (std::size_t k = 0; k < n; ++k) {
       const double qk = qdd[b.coordinates[k]];
       a += st.d[off + k] * qk;
@@ -239,7 +229,8 @@ void project_residual(const Model& model, const State<double>& st, const double*
     const Vec3<double> f_lin = a * b.mass_kg - st.force[ii];
     Vec3<double> f_ang = -st.torque[ii];
     if (b.has_inertia) {
-      const Vec3<double> wb = to_body(bs.R, bs.omega), ab = to_body(bs.R, alpha);
+      const Mat3<double> Rt = transpose(bs.R);
+      const Vec3<double> wb = Rt * bs.omega, ab = Rt * alpha;
       f_ang += bs.R * (b.inertia_kg_m2 * ab + cross(wb, b.inertia_kg_m2 * wb));
     }
     for (std::size_t k = 0; k < n; ++k)

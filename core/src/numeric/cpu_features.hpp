@@ -8,28 +8,21 @@
 // as the default one (no contraction into FMA), so it gives the same results.
 #if defined(__x86_64__) && defined(__GNUC__)
 #define RAILVIB_TARGET(isa) __attribute__((target(isa)))
+#define RAILVIB_CPU_SUPPORTS(isa) __builtin_cpu_supports(isa)
 #else
 #define RAILVIB_TARGET(isa)
+#define RAILVIB_CPU_SUPPORTS(isa) false
 #endif
 
 namespace railvib::numeric {
 
 [[nodiscard]] inline bool cpu_has_avx2() noexcept {
-#if defined(__x86_64__) && defined(__GNUC__)
-  static const bool yes = __builtin_cpu_supports("avx2");
+  static const bool yes = RAILVIB_CPU_SUPPORTS("avx2");
   return yes;
-#else
-  return false;
-#endif
 }
-
 [[nodiscard]] inline bool cpu_has_fma() noexcept {
-#if defined(__x86_64__) && defined(__GNUC__)
-  static const bool yes = __builtin_cpu_supports("fma");
+  static const bool yes = RAILVIB_CPU_SUPPORTS("fma");
   return yes;
-#else
-  return false;
-#endif
 }
 
 }  // namespace railvib::numeric
