@@ -9,6 +9,7 @@
 #include "../../core/src/numeric/all_finite.hpp"
 
 using railvib::numeric::all_finite;
+using railvib::numeric::first_non_finite;
 
 TEST_CASE("all_finite agrees with an entry-by-entry test", "[core]") {
   // 19 entries: two full blocks of eight and a tail of three, so both the
@@ -35,4 +36,14 @@ TEST_CASE("all_finite is exact where the sum of finite entries overflows", "[cor
   x[0] = std::numeric_limits<double>::infinity();
   x[8] = -std::numeric_limits<double>::infinity();
   CHECK_FALSE(all_finite(x.data(), x.size()));
+}
+
+TEST_CASE("first_non_finite names the first bad entry, or n", "[core]") {
+  std::vector<double> x(19, 1.0);
+  CHECK(first_non_finite(x.data(), x.size()) == x.size());
+  CHECK(first_non_finite(x.data(), 0) == 0);
+  x[11] = std::numeric_limits<double>::infinity();
+  x[15] = std::numeric_limits<double>::quiet_NaN();
+  CHECK(first_non_finite(x.data(), x.size()) == 11);
+  CHECK(first_non_finite(x.data(), 11) == 11);  // not within the first 11
 }

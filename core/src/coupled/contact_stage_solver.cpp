@@ -297,8 +297,7 @@ class ContactStageSolverImpl final : public StageSolver {
       if (!std::isfinite(residual) || !std::isfinite(mismatch)) {
         std::ostringstream m;
         m << "non-finite residual at t = " << s.t << " s at ";
-        int bad = 0;
-        while (bad < nv_ && std::isfinite(rv_[bad])) ++bad;
+        const auto bad = static_cast<int>(numeric::first_non_finite(rv_.data(), static_cast<std::size_t>(nv_)));
         int wheel = 0;
         while (wheel < nw_ - 1 && std::isfinite(hertz(penetration(wheel, q)) - n_[wheel])) ++wheel;
         if (bad < nv_) m << sys_.dof_name(bad);
@@ -373,8 +372,9 @@ class ContactStageSolverImpl final : public StageSolver {
   std::string origin(const ImplicitStage& s) const {
     for (const Eigen::VectorXd* in : {s.q_hat, s.v_hat, s.a_hat}) {
       if (in == nullptr) continue;
-      for (Eigen::Index i = 0; i < in->size(); ++i)
-        if (!std::isfinite((*in)[i])) return ", from a non-finite state of " + sys_.dof_name(static_cast<int>(i)) + " before the step";
+      const auto n = static_cast<std::size_t>(in->size());
+      if (const std::size_t i = numeric::first_non_finite(in->data(), n); i < n)
+        return ", from a non-finite state of " + sys_.dof_name(static_cast<int>(i)) + " before the step";
     }
     return "";
   }
@@ -604,8 +604,7 @@ class ContactStageSolverImpl final : public StageSolver {
     x.head(nv_) = xv_;
     if (!finite_) {
       std::ostringstream m;
-      int bad = 0;
-      while (bad < nt_ && std::isfinite(xt_[bad])) ++bad;
+      const auto bad = static_cast<int>(numeric::first_non_finite(xt_.data(), static_cast<std::size_t>(nt_)));
       m << "non-finite track state at t = " << s.t << " s at " << sys_.dof_name(nv_ + bad) << origin(s) << kNonFiniteHint;
       why = m.str();
       return false;

@@ -165,14 +165,11 @@ class CheckedIntegrator final : public Integrator {
 
  private:
   [[noreturn]] void non_finite(DynamicSystem& system, const IntegratorState& state) const {
-    Eigen::Index i = 0;
     const char* what = "q";
-    for (; i < state.q.size() && std::isfinite(state.q[i]); ++i) {
-    }
-    if (i == state.q.size()) {
+    std::size_t i = numeric::first_non_finite(state.q.data(), static_cast<std::size_t>(state.q.size()));
+    if (i == static_cast<std::size_t>(state.q.size())) {
       what = "q̇";
-      for (i = 0; i < state.qd.size() && std::isfinite(state.qd[i]); ++i) {
-      }
+      i = numeric::first_non_finite(state.qd.data(), static_cast<std::size_t>(state.qd.size()));
     }
     std::ostringstream m;
     m << who_ << ": step() reported success at t = " << state.t << " s but left a non-finite " << what << " at "

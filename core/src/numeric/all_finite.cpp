@@ -31,11 +31,15 @@ RAILVIB_TARGET("avx2") bool sum_is_finite_avx2(const double* p, std::size_t n) {
 
 }  // namespace
 
+std::size_t first_non_finite(const double* x, std::size_t n) {
+  std::size_t i = 0;
+  while (i < n && std::isfinite(x[i])) ++i;
+  return i;
+}
+
 bool all_finite(const double* x, std::size_t n) {
   if (cpu_has_avx2() ? sum_is_finite_avx2(x, n) : sum_is_finite_default(x, n)) return true;
-  for (std::size_t i = 0; i < n; ++i)
-    if (!std::isfinite(x[i])) return false;
-  return true;
+  return first_non_finite(x, n) == n;  // the sum overflowed, or an entry is bad
 }
 
 }  // namespace railvib::numeric

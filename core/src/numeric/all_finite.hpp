@@ -10,4 +10,8 @@ namespace railvib::numeric {
 
 [[nodiscard]] bool all_finite(const double* x, std::size_t n);
 
+/// Index of the first NaN or Inf in x[0..n), or n if there is none: for the
+/// message that names the DOF once all_finite() has said no.
+[[nodiscard]] std::size_t first_non_finite(const double* x, std::size_t n);
+
 }  // namespace railvib::numeric
