@@ -4,7 +4,9 @@
 // pendulum hinged about a skew axis (small-oscillation period).
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include <Eigen/Dense>
@@ -74,8 +76,11 @@ TEST_CASE("heavy symmetric top: residual() is Lagrange's M q̈ + h − g without
   const auto ref = top.by_hand(q, qd);
   Eigen::VectorXd r(3);
   residual(model, ws, q, qd, qdd, 0.0, r);
-  // O(1) quantities from a few dozen operations: round-off only.
-  CHECK((r - (ref.M * qdd + ref.h - ref.g)).norm() < 1e-12);
+  // Terms up to m g l sin θ ≈ 3.8 N m from a few dozen operations, summed
+  // in another order than by hand: within 16 units of round-off of the
+  // largest (measured: 0.1 unit).
+  const double scale = std::max({(ref.M * qdd).cwiseAbs().maxCoeff(), ref.h.cwiseAbs().maxCoeff(), ref.g.cwiseAbs().maxCoeff()});
+  CHECK((r - (ref.M * qdd + ref.h - ref.g)).lpNorm<Eigen::Infinity>() <= 16 * std::numeric_limits<double>::epsilon() * scale);
 }
 
 TEST_CASE("heavy symmetric top: steady precession satisfies the equations with q̈ = 0") {
