@@ -1,6 +1,8 @@
 #include <railvib/campaign/plan.hpp>
 
+#include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <set>
 #include <sstream>
 
@@ -111,6 +113,31 @@ Study Plan::case_study(std::size_t i) const {
   return st;
 }
 
+double estimate_run_cost(const Study& st) {
+  if (!st.simulation || !st.track || !st.vehicle || !(st.vehicle->speed_m_s > 0)) return 0;
+  const auto& t = *st.track;
+  const auto& c = st.vehicle->composition;
+  const auto& o = st.simulation->options;
+  // The wheels' span: the train length of coupled::passage().
+  double front = -HUGE_VAL, back = HUGE_VAL;
+  for (const auto& b : c.bogies)
+    for (double x : c.bogie_types[static_cast<std::size_t>(b.type)].wheelset_offsets_m) front = std::max(front, b.x_m + x), back = std::min(back, b.x_m + x);
+  const double train_m = front > back ? front - back : 0.0;
+  // passage(): from 10 m before the flexible track until the last wheelset is 10 m past it.
+  const double flexible_m = (t.sleepers + 1) * t.spacing_m;
+  const double duration_s = o.duration_s.value_or((flexible_m + 20.0 + train_m) / st.vehicle->speed_m_s);
+  const double rail = 2.0 * ((t.sleepers + 1) * t.elements_per_bay - 1), sleepers = t.sleepers;
+  const double bodies = static_cast<double>(c.carbodies.size() + c.bogies.size());
+  const double vehicle = (st.vehicle->model == vehicle::ModelKind::A ? 1.0 : 2.0) * bodies + c.wheelset_count();
+  return duration_s / o.dt_s * (rail + sleepers + vehicle);
+}
+
+std::vector<std::size_t> Plan::run_order(std::vector<std::size_t> todo) const {
+  auto cost = [&](std::size_t i) { return run_costs[cases[i].configuration * points.size() + cases[i].point]; };
+  std::stable_sort(todo.begin(), todo.end(), [&](std::size_t a, std::size_t b) { return cost(a) > cost(b); });
+  return todo;
+}
+
 std::string Plan::point_label(std::size_t point) const {
   std::string s;
   for (std::size_t k = 0; k < sweeps.size(); ++k) {
@@ -214,6 +241,7 @@ Plan read_plan(const fs::path& file, const std::vector<std::string>& overrides, 
         throw InputError(c.where, "configuration." + c.name, std::string(e.what()));
       }
       plan.study_digests.push_back(study_digest(base));
+      plan.run_costs.push_back(estimate_run_cost(base));
       const std::string folder = plan.point_folder(ci, pi);
       auto add = [&](Sample s, std::string sub) { plan.cases.push_back({ci, pi, s, sub.empty() ? folder : folder + "/" + sub}); };
       if (random_rail(base)) {

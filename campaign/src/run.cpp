@@ -226,8 +226,9 @@ class FreeFieldModels {
 };
 
 // The studies of the points whose cases this process runs now: loaded when
-// the first of their cases starts, dropped when more than `keep` are held
-// (cases run in plan order, so a point's cases are near one another).
+// the first of their cases starts, the least recently used dropped when
+// more than `keep` are held (a point's cases are handed out together,
+// Plan::run_order).
 class PointStudies {
  public:
   PointStudies(const Plan& plan, std::size_t keep) : plan_(plan), keep_(std::max<std::size_t>(keep, 1)) {}
@@ -236,13 +237,14 @@ class PointStudies {
     std::shared_ptr<const Study> st;
     {
       std::lock_guard lock(m_);
-      if (auto it = held_.find(key); it != held_.end()) st = it->second;
+      if (auto it = held_.find(key); it != held_.end()) st = it->second.study, it->second.used = ++clock_;
     }
     if (!st) {
       st = std::make_shared<const Study>(plan_.point_study(plan_.cases[i].configuration, plan_.cases[i].point));
       std::lock_guard lock(m_);
-      held_.emplace(key, st);
-      while (held_.size() > keep_) held_.erase(held_.begin());
+      held_[key] = {st, ++clock_};
+      while (held_.size() > keep_)
+        held_.erase(std::min_element(held_.begin(), held_.end(), [](const auto& a, const auto& b) { return a.second.used < b.second.used; }));
     }
     Study out = *st;
     plan_.apply_sample(i, out);
@@ -250,10 +252,15 @@ class PointStudies {
   }
 
  private:
+  struct Held {
+    std::shared_ptr<const Study> study;
+    std::uint64_t used = 0;
+  };
   const Plan& plan_;
   std::size_t keep_;
   std::mutex m_;
-  std::map<std::size_t, std::shared_ptr<const Study>> held_;
+  std::uint64_t clock_ = 0;
+  std::map<std::size_t, Held> held_;
 };
 
 // Simulation, free field and analysis of case `k`, its files in `dir`.
@@ -406,6 +413,7 @@ CampaignResult run_plan(const Plan& plan, const fs::path& folder, const RunOptio
       }
       todo.push_back(i);
     }
+    todo = plan.run_order(std::move(todo));
   }
   // Each worker of this process holds one point's study and one soil set at a time, and one more for the next case.
   const auto keep = static_cast<std::size_t>(worker_count(options.threads, C)) + 1;

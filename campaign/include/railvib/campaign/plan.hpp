@@ -80,6 +80,9 @@ struct Plan {
   /// Per configuration and point [configuration · points + point]: a digest
   /// of its checked study as TOML (case_record.hpp, the case hash).
   std::vector<std::uint64_t> study_digests;
+  /// Per configuration and point, as study_digests: an estimate of one run's
+  /// cost (time steps × unknowns, estimate_run_cost()), for the run order.
+  std::vector<double> run_costs;
 
   /// Folder of a configuration at a sweep point ("A", "A-speed_kmh_250").
   [[nodiscard]] std::string point_folder(std::size_t configuration, std::size_t point) const;
@@ -93,7 +96,19 @@ struct Plan {
   [[nodiscard]] Study case_study(std::size_t i) const;
   /// `study` (a point's) with the sample of case `i` applied.
   void apply_sample(std::size_t i, Study& study) const;
+  /// Cases `todo` (indices into `cases`) in the order they are handed out:
+  /// the costliest points first (run_costs), each point's cases together and
+  /// in plan order. Longest-first keeps the last cases short, so ranks or
+  /// threads finish close together; results do not depend on the order.
+  [[nodiscard]] std::vector<std::size_t> run_order(std::vector<std::size_t> todo) const;
 };
+
+/// A rough cost of one run of `study` (0 when it has no simulation): its
+/// time steps (the passage's duration over dt, the duration as
+/// coupled::passage() takes it by default) times its unknowns (the track's
+/// rail, sleeper and foundation DOFs, estimated from the track, and the
+/// vehicle's bodies). Only the ratios between runs matter.
+[[nodiscard]] double estimate_run_cost(const Study& study);
 
 /// Reads a campaign file (or a plain study file: one configuration, named by
 /// its stem) and loads every case's study. Throws InputError naming the
