@@ -209,7 +209,7 @@ class MpiDistributor final : public CaseDistributor {
     // Per worker: cases granted and not yet recorded, and a request held back.
     std::vector<int> running(static_cast<std::size_t>(size_), 0);
     std::vector<char> held(static_cast<std::size_t>(size_), 0), heard(static_cast<std::size_t>(size_), 0);
-    int stopped = 0, silent = size_ - 1, holding = 0;
+    int stopped = 0, holding = 0;
     std::string buffer;
     double serving_s = 0, fastest_s = HUGE_VAL;  // receiving, granting, gathering the workers' records (RAILVIB_MPI_STATS)
     std::size_t served = 0, polls = 0;
@@ -232,7 +232,7 @@ class MpiDistributor final : public CaseDistributor {
         if (status.MPI_TAG == kTagRequest) {
           std::uint64_t starting = kNone;
           check(MPI_Recv(&starting, 1, MPI_UINT64_T, from, kTagRequest, MPI_COMM_WORLD, MPI_STATUS_IGNORE), "MPI_Recv");
-          if (!heard[w]) heard[w] = 1, --silent;
+          heard[w] = 1;
           // A worker that has a case running asks ahead; hold that back near the end.
           if (running[w] > 0 && left() <= static_cast<std::size_t>(size_)) held[w] = 1, ++holding;
           else grant(from);
@@ -266,7 +266,8 @@ class MpiDistributor final : public CaseDistributor {
       // Quick polls while a worker waits for its first case or a held-back
       // request waits for its record; once every worker is stopped, only
       // the root's own records wake it.
-      const auto poll = silent > 0 || holding > 0 ? kPollTail : kPoll;
+      const bool silent = std::count(heard.begin() + 1, heard.end(), 0) > 0;
+      const auto poll = silent || holding > 0 ? kPollTail : kPoll;
       if (stopped == size_ - 1) wake.wait(lock, [&] { return !local.empty() || !computing; });
       else wake.wait_for(lock, poll, [&] { return !local.empty(); });
       ++polls;
