@@ -51,6 +51,10 @@ int run_freefield(int argc, char** argv) {
     return 0;
   }
   if (synthetic == !forces_file.empty()) throw po::error("give exactly one of --forces FILE and --synthetic");
+  // With --forces the ground forces are given: neither the foundation nor the
+  // train enters the free field, so these options would be silently ignored.
+  if (!synthetic && rigid_subgrade) throw po::error("--rigid-subgrade only applies with --synthetic (with --forces the ground forces are given; the foundation plays no part)");
+  if (!synthetic && !axles_file.empty()) throw po::error("--axles only applies with --synthetic (with --forces the ground forces are given; the train plays no part)");
   const Study study = load_study(args.study, args.overrides);
   const auto& tc = study.require_track();
   const auto& sc = study.require_soil();
