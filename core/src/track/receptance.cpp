@@ -19,6 +19,29 @@ namespace {
 using Complex = std::complex<double>;
 using ComplexSparse = Eigen::SparseMatrix<Complex>;
 
+// Foundation::add_dynamic_stiffness gives Z(ω) sleeper by sleeper (n×n) on
+// the foundation's top DOFs: Z(a, b) acts between the track DOFs top[a] and
+// top[b], top[s] = foundation_dof(s, 0).
+std::vector<int> dynamic_stiffness_dofs(const TrackModel& t) {
+  if (t.foundation().dofs_per_sleeper() <= 0) throw PluginError("the foundation has a dynamic stiffness but no DOF under the sleepers to put it on");
+  std::vector<int> top(static_cast<std::size_t>(t.sleepers()));
+  for (int s = 0; s < t.sleepers(); ++s) top[static_cast<std::size_t>(s)] = t.foundation_dof(s, 0);
+  return top;
+}
+
+// A sleeper-by-sleeper matrix z (n×n, e.g. Re Z(0)) scattered into the
+// track's DOFs (dofs × dofs) at `top` (dynamic_stiffness_dofs).
+Eigen::SparseMatrix<double> in_track_dofs(const TrackModel& t, const std::vector<int>& top, const Eigen::MatrixXd& z) {
+  const auto n = static_cast<Eigen::Index>(top.size());
+  Triplets dense;
+  dense.reserve(top.size() * top.size());
+  for (Eigen::Index a = 0; a < n; ++a)
+    for (Eigen::Index b = 0; b < n; ++b) dense.emplace_back(top[static_cast<std::size_t>(a)], top[static_cast<std::size_t>(b)], z(a, b));
+  Eigen::SparseMatrix<double> out(t.dofs(), t.dofs());
+  out.setFromTriplets(dense.begin(), dense.end());
+  return out;
+}
+
 // The dynamic stiffness K + iωC − ω²M (+ Z_f) on a pattern fixed once: the
 // value arrays of K, C, M are laid out on the union pattern so that each
 // frequency only rewrites values.
@@ -32,15 +55,11 @@ struct DynamicStiffness {
     const int n = t.dofs();
     const auto& f = t.foundation();
     Eigen::SparseMatrix<double> pattern = t.K() + t.C() + t.M();
+    std::vector<int> top;
     if (f.has_dynamic_stiffness()) {
-      if (f.dofs_per_sleeper() <= 0) throw PluginError("the foundation has a dynamic stiffness but no DOF under the sleepers to put it on");
+      top = dynamic_stiffness_dofs(t);
       n_sleepers = t.sleepers();
-      Triplets dense;
-      for (int a = 0; a < n_sleepers; ++a)
-        for (int b = 0; b < n_sleepers; ++b) dense.emplace_back(t.foundation_dof(a, 0), t.foundation_dof(b, 0), 1.0);
-      Eigen::SparseMatrix<double> zp(n, n);
-      zp.setFromTriplets(dense.begin(), dense.end());
-      pattern = pattern + zp;
+      pattern = pattern + in_track_dofs(t, top, Eigen::MatrixXd::Ones(n_sleepers, n_sleepers));
     }
     pattern.makeCompressed();
     A = pattern.cast<Complex>();
@@ -63,7 +82,7 @@ struct DynamicStiffness {
       z_index.resize(static_cast<std::size_t>(n_sleepers) * n_sleepers);
       for (int a = 0; a < n_sleepers; ++a)
         for (int b = 0; b < n_sleepers; ++b)
-          z_index[static_cast<std::size_t>(a * n_sleepers + b)] = value_index(t.foundation_dof(a, 0), t.foundation_dof(b, 0));
+          z_index[static_cast<std::size_t>(a * n_sleepers + b)] = value_index(top[static_cast<std::size_t>(a)], top[static_cast<std::size_t>(b)]);
     }
   }
 
@@ -154,16 +173,11 @@ Receptance track_receptance(const TrackModel& t, const std::vector<double>& f_hz
 Eigen::MatrixXd static_deflections(const TrackModel& t, const std::vector<int>& force_dofs) {
   Eigen::SparseMatrix<double> K = t.K();
   if (t.foundation().has_dynamic_stiffness()) {
-    if (t.foundation().dofs_per_sleeper() <= 0) throw PluginError("the foundation has a dynamic stiffness but no DOF under the sleepers to put it on");
+    const std::vector<int> top = dynamic_stiffness_dofs(t);
     const int n = t.sleepers();
     Eigen::MatrixXcd z = Eigen::MatrixXcd::Zero(n, n);
     t.foundation().add_dynamic_stiffness(0.0, t.site(), z);
-    Triplets dense;
-    for (int a = 0; a < n; ++a)
-      for (int b = 0; b < n; ++b) dense.emplace_back(t.foundation_dof(a, 0), t.foundation_dof(b, 0), z(a, b).real());
-    Eigen::SparseMatrix<double> z0(t.dofs(), t.dofs());
-    z0.setFromTriplets(dense.begin(), dense.end());
-    K += z0;
+    K += in_track_dofs(t, top, z.real());
   }
   K.makeCompressed();
   Eigen::KLU<Eigen::SparseMatrix<double>> lu(K);
