@@ -111,20 +111,23 @@ namespace {
 
 // A foundation that exists only in the frequency domain, as the exact layered
 // soil: one massless DOF under each sleeper, no constant K, and a dynamic
-// stiffness Z(ω) = (k + iωc)·I on those DOFs.
+// stiffness Z(ω) = (k + iωc)·diag(support_scale) on those DOFs (the
+// transition zones stiffen it as they stiffen the Winkler plugin).
+// With `dofs` = 0 it breaks the contract: a Z with no DOF to act on.
 class DynamicOnlyWinkler final : public Foundation {
  public:
-  DynamicOnlyWinkler(double k, double c) : k_(k), c_(c) {}
-  int dofs_per_sleeper() const override { return 1; }
+  DynamicOnlyWinkler(double k, double c, int dofs = 1) : k_(k), c_(c), dofs_(dofs) {}
+  int dofs_per_sleeper() const override { return dofs_; }
   void assemble(const FoundationSite&, Triplets&, Triplets&, Triplets&) const override {}
   bool has_dynamic_stiffness() const override { return true; }
   void add_dynamic_stiffness(double omega, const FoundationSite& site, Eigen::MatrixXcd& z) const override {
-    for (int s = 0; s < site.sleepers; ++s) z(s, s) += Complex(k_, omega * c_);
+    for (int s = 0; s < site.sleepers; ++s) z(s, s) += site.support_scale[static_cast<std::size_t>(s)] * Complex(k_, omega * c_);
   }
   bool supports_time_domain(std::string*) const override { return false; }
 
  private:
   double k_, c_;
+  int dofs_;
 };
 
 }  // namespace
@@ -134,7 +137,7 @@ TEST_CASE("Static deflection on a frequency-domain-only foundation takes its sta
   // foundation DOF): the two tracks are the same static system, assembled two
   // ways (a constant K triplet, a dense Z block); its damping plays no part.
   auto c = testing::mevergnies_track();
-  c.transition_sleepers = 0;  // Z carries no support scale here
+  c.transition_sleepers = 0;  // uniform support: Z(0) = k·I
   const double k = 60e6, damping = 80e3;
   const track::TrackModel winkler(c, testing::make_foundation("winkler", testing::params({{"k", k}})));
   const track::TrackModel dynamic(c, std::make_shared<DynamicOnlyWinkler>(k, damping));
@@ -146,6 +149,43 @@ TEST_CASE("Static deflection on a frequency-domain-only foundation takes its sta
   // Same matrix, same DOF numbering, one LU each: round-off only.
   CHECK((u - expected).norm() <= 1e-10 * expected.norm());
   CHECK(track::static_deflection(dynamic, force)[force] == Approx(expected(force, 0)).epsilon(1e-12));
+}
+
+TEST_CASE("Receptance on a frequency-domain-only foundation is that of the same foundation in M, C, K", "[track][receptance]") {
+  // Z(ω) = (k + iωc)·diag(scale) on massless DOFs is a Winkler spring and
+  // dashpot without mass: the same dynamic system at every frequency, its
+  // foundation put in a constant K and C one way and a dense Z block the
+  // other. Loaded in the transition zone (sleeper 3), where the support
+  // varies from sleeper to sleeper, so that a Z entry put under the wrong
+  // sleeper shows; responses at the rail above every sleeper.
+  const auto c = testing::mevergnies_track();
+  const double k = 60e6, damping = 80e3;
+  const track::TrackModel winkler(c, testing::make_foundation("winkler", testing::params({{"k", k}, {"c", damping}})));
+  const track::TrackModel dynamic(c, std::make_shared<DynamicOnlyWinkler>(k, damping));
+  const int force = winkler.rail_dof_above(3);
+  std::vector<int> response;
+  for (int s = 0; s < winkler.sleepers(); ++s) response.push_back(winkler.rail_dof_above(s));
+  const std::vector<double> f = {0.5, 17.5, 63.0, 140.0, 390.0};
+  const Eigen::MatrixXcd expected = track::receptance_matrix(winkler, f, force, response, 1);
+  const Eigen::MatrixXcd h = track::receptance_matrix(dynamic, f, force, response, 1);
+  for (Eigen::Index i = 0; i < h.rows(); ++i) {
+    INFO(f[static_cast<std::size_t>(i)] << " Hz");
+    // Same values summed in another order, and LU on another pattern (the
+    // dense Z block's zeros): round-off only, measured ≤ 8.3e-16 of the
+    // largest response; 1e-12 leaves room for another pivot order, while Z
+    // put one sleeper along (tried) is off by 11 % to 18 %.
+    CHECK((h.row(i) - expected.row(i)).cwiseAbs().maxCoeff() <= 1e-12 * expected.row(i).cwiseAbs().maxCoeff());
+  }
+}
+
+TEST_CASE("A dynamic stiffness without foundation DOFs to act on is a broken plugin", "[track][receptance]") {
+  const track::TrackModel model(testing::mevergnies_track(), std::make_shared<DynamicOnlyWinkler>(60e6, 80e3, 0));
+  const int force = model.rail_dof_above(model.central_sleeper());
+  using Catch::Matchers::Contains;
+  CHECK_THROWS_AS(track::track_receptance(model, {10.0}, 1), PluginError);
+  CHECK_THROWS_WITH(track::track_receptance(model, {10.0}, 1), Contains("no DOF under the sleepers"));
+  CHECK_THROWS_AS(track::static_deflection(model, force), PluginError);
+  CHECK_THROWS_WITH(track::static_deflection(model, force), Contains("no DOF under the sleepers"));
 }
 
 TEST_CASE("Cross receptance is reciprocal", "[track][receptance]") {
