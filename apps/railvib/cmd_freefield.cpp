@@ -5,6 +5,8 @@
 #include <chrono>
 #include <cmath>
 #include <iostream>
+#include <optional>
+#include <utility>
 
 #include <railvib/analysis/attenuation.hpp>
 #include <railvib/analysis/vibration_metrics.hpp>
@@ -26,7 +28,10 @@ int run_freefield(int argc, char** argv) {
   StudyArgs args;
   std::filesystem::path forces_file, axles_file;
   bool synthetic = false, abaqus = false, rigid_subgrade = false;
-  double speed_kmh = 300, dt = 1e-3, duration = 0;
+  // The --synthetic passage's settings, unset until given: one given with
+  // --forces, where it plays no part, is refused.
+  std::optional<double> speed_given, dt_given, duration_given;
+  auto into = [](std::optional<double>& o) { return po::value<double>()->notifier([&o](double v) { o = v; }); };
   propagation::FreeFieldOptions ff;
   add_study_options(options, positional, args, "freefield-out");
   options.add_options()
@@ -34,9 +39,9 @@ int run_freefield(int argc, char** argv) {
     ("synthetic", po::bool_switch(&synthetic), "use a quasi-static moving-load passage (the track's static influence line on its foundation) instead of --forces")
     ("rigid-subgrade", po::bool_switch(&rigid_subgrade), "with --synthetic: the influence line of the track on a rigid subgrade instead of on the study's foundation (docs/soil.md)")
     ("axles", po::value<std::filesystem::path>(&axles_file), "with --synthetic: static_loads.csv of `railvib vehicle` (default: a Thalys-like train)")
-    ("speed-kmh", po::value<double>(&speed_kmh)->default_value(300), "with --synthetic: train speed")
-    ("dt", po::value<double>(&dt)->default_value(1e-3), "with --synthetic: time step [s]")
-    ("duration", po::value<double>(&duration)->default_value(0), "with --synthetic: record length [s] (0: until the train has left)")
+    ("speed-kmh", into(speed_given), "with --synthetic: train speed [km/h] (default 300)")
+    ("dt", into(dt_given), "with --synthetic: time step [s] (default 1e-3)")
+    ("duration", into(duration_given), "with --synthetic: record length [s] (default 0: until the train has left)")
     ("f-max", po::value<double>(&ff.f_max_hz)->default_value(250), "highest frequency [Hz]")
     ("impulse-duration", po::value<double>(&ff.impulse_s)->default_value(2.0), "assumed soil impulse-response length [s] (padding, coarse grid)")
     ("abaqus", po::bool_switch(&abaqus), "also export the forces: ground_forces.csv and ground_forces_abaqus.inp")
@@ -55,6 +60,11 @@ int run_freefield(int argc, char** argv) {
   // train enters the free field, so these options would be silently ignored.
   if (!synthetic && rigid_subgrade) throw po::error("--rigid-subgrade only applies with --synthetic (with --forces the ground forces are given; the foundation plays no part)");
   if (!synthetic && !axles_file.empty()) throw po::error("--axles only applies with --synthetic (with --forces the ground forces are given; the train plays no part)");
+  for (const auto& [name, given] : {std::pair{"--speed-kmh", &speed_given}, std::pair{"--dt", &dt_given}, std::pair{"--duration", &duration_given}}) {
+    if (!synthetic && given->has_value())
+      throw po::error(std::string(name) + " only applies with --synthetic (with --forces the forces' own time axis is used)");
+  }
+  const double speed_kmh = speed_given.value_or(300), dt = dt_given.value_or(1e-3), duration = duration_given.value_or(0);
   const Study study = load_study(args.study, args.overrides);
   const auto& tc = study.require_track();
   const auto& sc = study.require_soil();

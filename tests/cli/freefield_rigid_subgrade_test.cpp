@@ -136,7 +136,7 @@ TEST_CASE("freefield --rigid-subgrade puts any foundation's track on a rigid sub
   CHECK(ratio == Approx(expected).epsilon(0.02));
 }
 
-TEST_CASE("freefield refuses --rigid-subgrade and --axles without --synthetic", "[cli][freefield]") {
+TEST_CASE("freefield refuses --rigid-subgrade, --axles, --speed-kmh, --dt and --duration without --synthetic", "[cli][freefield]") {
   ScratchDir tmp("freefield-rigid-forces");
   const fs::path rigid = write_study(tmp, "rigid", kRigid);
   {
@@ -145,7 +145,10 @@ TEST_CASE("freefield refuses --rigid-subgrade and --axles without --synthetic", 
   }
   const std::string forces = "--forces '" + (tmp.path / "forces.csv").string() + "'";
   for (const auto& [extra, option] : {std::pair{forces + " --rigid-subgrade", "--rigid-subgrade only applies with --synthetic"},
-                                      std::pair{forces + " --axles '" + (tmp.path / "axles.csv").string() + "'", "--axles only applies with --synthetic"}}) {
+                                      std::pair{forces + " --axles '" + (tmp.path / "axles.csv").string() + "'", "--axles only applies with --synthetic"},
+                                      std::pair{forces + " --speed-kmh 300", "--speed-kmh only applies with --synthetic"},
+                                      std::pair{forces + " --dt 1e-3", "--dt only applies with --synthetic"},
+                                      std::pair{forces + " --duration 1", "--duration only applies with --synthetic"}}) {
     const auto r = freefield(tmp, rigid, extra, "out");
     INFO(extra << "\n" << r.err);
     CHECK(r.exit_code == 2);  // a usage error (apps/railvib/cli.hpp)
