@@ -126,17 +126,14 @@ std::pair<int, int> nominal_sleepers(const track::TrackConfig& t) {
 
 bool shows_series(const Plan& plan, std::size_t i) {
   // As report.cpp's shown(): the first case of the configuration at point 0,
-  // and the first of each rail (irregular, smooth).
+  // and the first of each rail (irregular, smooth). A configuration's cases
+  // at a point are contiguous, the smooth run last (Plan::cases), so that is
+  // the case whose predecessor belongs to another point or rail.
   const Case& k = plan.cases[i];
   if (k.point != 0) return false;
-  bool first = true, first_of_rail = true;
-  for (std::size_t j = 0; j < i; ++j) {
-    const Case& c = plan.cases[j];
-    if (c.configuration != k.configuration || c.point != 0) continue;
-    first = false;
-    if (c.sample.smooth == k.sample.smooth) first_of_rail = false;
-  }
-  return first || first_of_rail;
+  if (i == 0) return true;
+  const Case& before = plan.cases[i - 1];
+  return before.configuration != k.configuration || before.point != k.point || before.sample.smooth != k.sample.smooth;
 }
 
 namespace {
