@@ -127,9 +127,11 @@ double estimate_run_cost(const Study& st) {
   const double flexible_m = (t.sleepers + 1) * t.spacing_m;
   const double duration_s = o.duration_s.value_or((flexible_m + 20.0 + train_m) / st.vehicle->speed_m_s);
   const double rail = 2.0 * ((t.sleepers + 1) * t.elements_per_bay - 1), sleepers = t.sleepers;
-  const double bodies = static_cast<double>(c.carbodies.size() + c.bogies.size());
-  const double vehicle = (st.vehicle->model == vehicle::ModelKind::A ? 1.0 : 2.0) * bodies + c.wheelset_count();
-  return duration_s / o.dt_s * (rail + sleepers + vehicle);
+  // Model A: a bouncing mass per bogie (its share of the carbody included);
+  // model C: carbodies and bogies bounce and pitch. Wheelsets bounce in both.
+  const double vehicle = st.vehicle->model == vehicle::ModelKind::A ? static_cast<double>(c.bogies.size())
+                                                                   : 2.0 * static_cast<double>(c.carbodies.size() + c.bogies.size());
+  return duration_s / o.dt_s * (rail + sleepers + vehicle + c.wheelset_count());
 }
 
 std::vector<std::size_t> Plan::run_order(std::vector<std::size_t> todo) const {
