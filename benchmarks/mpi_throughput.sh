@@ -11,17 +11,11 @@
 # ratios are taken within a repeat (the VM's speed drifts between minutes)
 # and their medians printed.
 set -euo pipefail
-root=$(cd "$(dirname "$0")/.." && pwd)
-build=${1:-$root/build}
+. "$(dirname "$0")/study_env.sh"
 seeds=${2:-2}
 repeats=${3:-1}
-railvib=$build/bin/railvib
 study=$root/examples/cluster/sweep.toml
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-export RAILVIB_CACHE_DIR=$work/cache OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 common=(study "$study" --seeds "$seeds" --threads 1 --no-plot --quiet)
-now() { date +%s.%N; }
 median() { sort -g | awk '{a[NR] = $1} END {print (NR % 2 ? a[(NR + 1) / 2] : (a[NR / 2] + a[NR / 2 + 1]) / 2)}'; }
 
 echo "machine: $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'), $(nproc) cores"

@@ -5,14 +5,8 @@
 # fills the cache) and with the figures drawn when gnuplot is installed.
 #   benchmarks/study_abc.sh [BUILD_DIR]
 set -euo pipefail
-root=$(cd "$(dirname "$0")/.." && pwd)
-build=${1:-$root/build}
-railvib=$build/bin/railvib
+. "$(dirname "$0")/study_env.sh"
 study=$root/examples/thalys-mevergnies/study.toml
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-export RAILVIB_CACHE_DIR=$work/cache
-now() { date +%s.%N; }
 echo "machine: $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'), $(nproc) cores"
 echo "load before: $(cut -d' ' -f1-3 /proc/loadavg)"
 "$railvib" study "$study" -o "$work/warm" --quiet --no-plot

@@ -7,14 +7,9 @@
 # serial process, of rank 0 and of rank 1.
 #   benchmarks/study_memory.sh [BUILD_DIR] [POINTS] [SEEDS]
 set -euo pipefail
-root=$(cd "$(dirname "$0")/.." && pwd)
-build=${1:-$root/build}
+. "$(dirname "$0")/study_env.sh"
 points=${2:-4}
 seeds=${3:-2}
-railvib=$build/bin/railvib
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-export RAILVIB_CACHE_DIR=$work/cache OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 cp "$root/benchmarks/memory/W.toml" "$root/benchmarks/memory/K.toml" "$work/"
 campaign() {  # $1 = sweep points: speeds 150, 151, … km/h
   local speeds
