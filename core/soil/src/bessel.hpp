@@ -14,7 +14,9 @@
 //    x = 25 and smaller beyond. One sincos and a few multiply-adds: the cost
 //    of the Numerical-Recipes fits this replaces, with Boost's kernels this
 //    loop would be ~2x dearer at large x (docs/benchmarks.md).
-// The coefficients are exact binary fractions of the formula above.
+// The a_k are generated from that formula (hankel_coefficients), not typed.
+// The grid's vectorised loop (hankel_rows.hpp) takes the same series with
+// other truncations: to a_13 from x = 16, to a_7 from x = 35.
 #include <cmath>
 #include <numbers>
 
@@ -22,6 +24,42 @@
 #include <boost/math/special_functions/detail/bessel_j1.hpp>
 
 namespace railvib::soil::detail {
+
+/// The signed coefficients of P and Q in u² (A&S 9.2.9–10) to a_N:
+/// p[m] = (−1)^m a_2m, q[m] = (−1)^m a_2m+1, by a_k = a_{k−1} (4ν² − (2k−1)²) / (8k).
+template <int Nu, int N>
+struct HankelCoefficients {
+  double p[N / 2 + 1];
+  double q[(N + 1) / 2];
+};
+
+template <int Nu, int N>
+constexpr HankelCoefficients<Nu, N> hankel_coefficients() {
+  HankelCoefficients<Nu, N> c{};
+  double a = 1;
+  for (int k = 0; k <= N; ++k) {
+    if (k > 0) a *= (4.0 * Nu * Nu - (2.0 * k - 1) * (2.0 * k - 1)) / (8.0 * k);
+    const double sign = (k / 2) % 2 == 0 ? 1.0 : -1.0;
+    if (k % 2 == 0) c.p[k / 2] = sign * a;
+    else c.q[k / 2] = sign * a;
+  }
+  return c;
+}
+
+/// P, Q of J_ν's Hankel expansion to a_N at u = 1/x, by Horner in u²; T is
+/// double or a GCC vector of doubles (the same operations lane by lane).
+template <int Nu, int N, class T>
+inline void hankel_pq(T u, T& p, T& q) {
+  static_assert(N >= 3);
+  static constexpr auto c = hankel_coefficients<Nu, N>();
+  constexpr int mp = N / 2, mq = (N - 1) / 2;
+  const T u2 = u * u;
+  p = u2 * c.p[mp] + c.p[mp - 1];
+  for (int m = mp - 2; m >= 0; --m) p = p * u2 + c.p[m];
+  q = u2 * c.q[mq] + c.q[mq - 1];
+  for (int m = mq - 2; m >= 0; --m) q = q * u2 + c.q[m];
+  q = q * u;
+}
 
 inline constexpr double kHankelFrom = 25;
 
@@ -31,28 +69,37 @@ struct HankelPQ {
 
 /// P, Q of J0's Hankel expansion at u = 1/x (x ≥ 25 for 1e-12).
 inline HankelPQ hankel_pq_j0(double u) {
-  const double u2 = u * u;
-  const double p = 1 - u2 * (9.0 / 128 - u2 * (3675.0 / 32768 - u2 * (2401245.0 / 4194304 - u2 * (13043905875.0 / 2147483648))));
-  const double q = -u * (1.0 / 8 - u2 * (75.0 / 1024 - u2 * (59535.0 / 262144 - u2 * (57972915.0 / 33554432 - u2 * (418854310875.0 / 17179869184)))));
-  return {p, q};
+  HankelPQ r;
+  hankel_pq<0, 9>(u, r.p, r.q);
+  return r;
 }
 
 /// The same to a₇ only, for x ≥ 35 (the first omitted term, a₈ u⁸ √(2/(πx)),
 /// is 3.6e-13 there): the grid's inner loop, where each term costs.
 inline constexpr double kHankelShortFrom = 35;
+inline constexpr int kHankelShortTerms = 7;
 inline HankelPQ hankel_pq_j0_short(double u) {
-  const double u2 = u * u;
-  const double p = 1 - u2 * (9.0 / 128 - u2 * (3675.0 / 32768 - u2 * (2401245.0 / 4194304)));
-  const double q = -u * (1.0 / 8 - u2 * (75.0 / 1024 - u2 * (59535.0 / 262144 - u2 * (57972915.0 / 33554432))));
-  return {p, q};
+  HankelPQ r;
+  hankel_pq<0, kHankelShortTerms>(u, r.p, r.q);
+  return r;
+}
+
+/// The same to a₁₃, for x ≥ 16 (the first omitted term, a₁₄ u¹⁴ √(2/(πx)),
+/// is 2.2e-13 there): the grid's loop takes it over Boost's kernel on
+/// 16 ≤ x < 35, where vectorised multiply-adds are cheaper than a call.
+inline constexpr double kHankelLongFrom = 16;
+inline constexpr int kHankelLongTerms = 13;
+inline HankelPQ hankel_pq_j0_long(double u) {
+  HankelPQ r;
+  hankel_pq<0, kHankelLongTerms>(u, r.p, r.q);
+  return r;
 }
 
 /// P, Q of J1's Hankel expansion at u = 1/x (x ≥ 25 for 1e-12).
 inline HankelPQ hankel_pq_j1(double u) {
-  const double u2 = u * u;
-  const double p = 1 + u2 * (15.0 / 128 - u2 * (4725.0 / 32768 - u2 * (2837835.0 / 4194304 - u2 * (14783093325.0 / 2147483648))));
-  const double q = u * (3.0 / 8 - u2 * (105.0 / 1024 - u2 * (72765.0 / 262144 - u2 * (66891825.0 / 33554432 - u2 * (468131288625.0 / 17179869184)))));
-  return {p, q};
+  HankelPQ r;
+  hankel_pq<1, 9>(u, r.p, r.q);
+  return r;
 }
 
 inline double bessel_j0(double x) {

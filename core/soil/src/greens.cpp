@@ -10,6 +10,7 @@
 
 #include <railvib/core/cpu_features.hpp>
 #include "bessel.hpp"
+#include "hankel_rows.hpp"
 #include "quadrature.hpp"
 
 namespace railvib::soil {
@@ -77,46 +78,13 @@ double disc_mean_exp(double alpha, double a, double r) {
   return sum * (a / 2) * (kPi / 4) * 2 / (a * a) / kPi;
 }
 
-// The grid's Hankel branch for one wavenumber: sum[i] += f √(2/(πk)) J0(k r_i)
-// for i ≥ begin, the phase's cos and sin carried by rotation in four
-// interleaved chains (i mod 4), so that the rotation's latency does not
-// bound the loop and the lanes vectorise. Built twice, default and AVX2 (no
-// FMA: the same arithmetic lane by lane, so the same bits).
-struct HankelRows {
-  double inv_k, f_re, f_im;
-  double cos_phi[4], sin_phi[4];  ///< at begin … begin + 3
-  double cos_step4, sin_step4;    ///< the rotation by 4 k dr
-  const double *inv_r, *inv_sqrt_r;
-  double *sum_re, *sum_im;
-};
-
-inline void hankel_rows(const HankelRows& h, std::size_t begin, std::size_t end) {
-  double c[4], sn[4], p[4], q[4], j0[4];
-  for (std::size_t l = 0; l < 4; ++l) c[l] = h.cos_phi[l], sn[l] = h.sin_phi[l];
-  std::size_t i = begin;
-  for (; i + 4 <= end; i += 4) {
-    for (std::size_t l = 0; l < 4; ++l) {
-      const auto pq = detail::hankel_pq_j0_short(h.inv_k * h.inv_r[i + l]);
-      p[l] = pq.p, q[l] = pq.q;
-    }
-    for (std::size_t l = 0; l < 4; ++l) j0[l] = h.inv_sqrt_r[i + l] * (p[l] * c[l] - q[l] * sn[l]);
-    for (std::size_t l = 0; l < 4; ++l) h.sum_re[i + l] += h.f_re * j0[l];
-    for (std::size_t l = 0; l < 4; ++l) h.sum_im[i + l] += h.f_im * j0[l];
-    for (std::size_t l = 0; l < 4; ++l) {
-      const double t = c[l] * h.cos_step4 - sn[l] * h.sin_step4;
-      sn[l] = c[l] * h.sin_step4 + sn[l] * h.cos_step4;
-      c[l] = t;
-    }
-  }
-  for (std::size_t l = 0; i < end; ++i, ++l) {
-    const auto pq = detail::hankel_pq_j0_short(h.inv_k * h.inv_r[i]);
-    const double v = h.inv_sqrt_r[i] * (pq.p * c[l] - pq.q * sn[l]);
-    h.sum_re[i] += h.f_re * v;
-    h.sum_im[i] += h.f_im * v;
-  }
-}
-void hankel_rows_default(const HankelRows& h, std::size_t begin, std::size_t end) { hankel_rows(h, begin, end); }
-RAILVIB_TARGET("avx2") void hankel_rows_avx2(const HankelRows& h, std::size_t begin, std::size_t end) { hankel_rows(h, begin, end); }
+// The grid's Hankel rows (hankel_rows.hpp), built twice, default and AVX2
+// (no FMA: the same arithmetic lane by lane, so the same bits): from
+// x = 16 with P, Q to a₁₃, from x = 35 to a₇.
+void hankel_row_long_default(const detail::HankelRow& h, std::size_t b, std::size_t e) { detail::hankel_row<detail::kHankelLongTerms>(h, b, e); }
+void hankel_row_short_default(const detail::HankelRow& h, std::size_t b, std::size_t e) { detail::hankel_row<detail::kHankelShortTerms>(h, b, e); }
+RAILVIB_TARGET("avx2") void hankel_row_long_avx2(const detail::HankelRow& h, std::size_t b, std::size_t e) { detail::hankel_row<detail::kHankelLongTerms>(h, b, e); }
+RAILVIB_TARGET("avx2") void hankel_row_short_avx2(const detail::HankelRow& h, std::size_t b, std::size_t e) { detail::hankel_row<detail::kHankelShortTerms>(h, b, e); }
 
 // Coefficient of k⁻³ in G_zz(k) − zz/k at large k (top layer), by
 // Richardson extrapolation of two evaluations beyond the layering's reach.
@@ -275,22 +243,17 @@ std::vector<Complex> surface_response_grid(const LayeredSoil& soil, const Source
     const double q = k * k + alpha * alpha;
     const double shape = source.shape == LoadShape::disc ? disc_factor(k, a) : 1.0;
     const Complex f = (nodes.g[j].zz - zs / k - c3 / (q * std::sqrt(q))) * (nodes.w[j] * shape * k / (2 * kPi));
+    // J0(x) by Boost's kernel below x = 16, then by the vectorised Hankel
+    // rows: x grows with i, so each form takes one contiguous run.
+    auto x_at = [&](std::size_t i) { return k * (r0 + dr * static_cast<double>(i)); };
     std::size_t i = 0;
-    for (; i < count && k * (r0 + dr * static_cast<double>(i)) < detail::kHankelShortFrom; ++i) {
-      sum[i] += f * bessel_j0(k * (r0 + dr * static_cast<double>(i)));
-    }
-    if (i == count) continue;
-    // J0(x) = √(2/πx) (P cos φ − Q sin φ), φ = x − π/4 (A&S 9.2.5, 9.2.9–10),
-    // from x = 35 with the short P, Q (fewer terms in the hot loop).
-    const double amp = std::sqrt(2 / (kPi * k));
-    HankelRows rows{1 / k, f.real() * amp, f.imag() * amp, {}, {}, std::cos(4 * k * dr), std::sin(4 * k * dr),
-                    inv_r.data(), inv_sqrt_r.data(), sum_re.data(), sum_im.data()};
-    for (std::size_t l = 0; l < 4; ++l) {
-      const double phi = k * (r0 + dr * static_cast<double>(i + l)) - kPi / 4;
-      rows.cos_phi[l] = std::cos(phi), rows.sin_phi[l] = std::sin(phi);
-    }
-    if (numeric::cpu_has_avx2()) hankel_rows_avx2(rows, i, count);
-    else hankel_rows_default(rows, i, count);
+    for (; i < count && x_at(i) < detail::kHankelLongFrom; ++i) sum[i] += f * bessel_j0(x_at(i));
+    std::size_t i_short = i;
+    while (i_short < count && x_at(i_short) < detail::kHankelShortFrom) ++i_short;
+    const detail::HankelRow row{k, r0, dr, f.real(), f.imag(), inv_r.data(), inv_sqrt_r.data(), sum_re.data(), sum_im.data()};
+    const bool avx2 = numeric::cpu_has_avx2();
+    if (i < i_short) (avx2 ? hankel_row_long_avx2 : hankel_row_long_default)(row, i, i_short);
+    if (i_short < count) (avx2 ? hankel_row_short_avx2 : hankel_row_short_default)(row, i_short, count);
   }
   for (std::size_t i = 0; i < count; ++i) {
     sum[i] += Complex(sum_re[i], sum_im[i]);
