@@ -77,12 +77,10 @@ using railvib::soil::detail::kHankelShortTerms;
 
 // The grid's two builds, as greens.cpp makes them.
 void rows_default(const HankelRow& h, std::size_t i_long, std::size_t i_short, std::size_t end) {
-  railvib::soil::detail::hankel_row<kHankelLongTerms>(h, i_long, i_short);
-  railvib::soil::detail::hankel_row<kHankelShortTerms>(h, i_short, end);
+  railvib::soil::detail::hankel_row<kHankelLongTerms, kHankelShortTerms>(h, i_long, i_short, end);
 }
 RAILVIB_TARGET("avx2") void rows_avx2(const HankelRow& h, std::size_t i_long, std::size_t i_short, std::size_t end) {
-  railvib::soil::detail::hankel_row<kHankelLongTerms>(h, i_long, i_short);
-  railvib::soil::detail::hankel_row<kHankelShortTerms>(h, i_short, end);
+  railvib::soil::detail::hankel_row<kHankelLongTerms, kHankelShortTerms>(h, i_long, i_short, end);
 }
 
 }  // namespace
@@ -92,7 +90,7 @@ TEST_CASE("The grid's Hankel rows give f J0(k r) to 1e-12 over long rows, the sa
   using railvib::soil::detail::kHankelShortFrom;
   // Distances to 120 m in 1 cm steps (the footprint tables: dr ≤ λ/20, a
   // few thousand rows; this is longer, so the phase rotation runs through
-  // many re-anchorings); k from below the branch point at the far end to
+  // re-anchorings); k from the branch point near the far end to
   // k dr = 2.5 rad a step.
   const double r0 = 0.05, dr = 0.01;
   const std::size_t count = 12'001;

@@ -49,7 +49,7 @@ constexpr HankelCoefficients<Nu, N> hankel_coefficients() {
 /// P, Q of J_ν's Hankel expansion to a_N at u = 1/x, by Horner in u²; T is
 /// double or a GCC vector of doubles (the same operations lane by lane).
 template <int Nu, int N, class T>
-inline void hankel_pq(T u, T& p, T& q) {
+inline void hankel_pq(const T& u, T& p, T& q) {
   static_assert(N >= 3);
   static constexpr auto c = hankel_coefficients<Nu, N>();
   constexpr int mp = N / 2, mq = (N - 1) / 2;

@@ -81,10 +81,12 @@ double disc_mean_exp(double alpha, double a, double r) {
 // The grid's Hankel rows (hankel_rows.hpp), built twice, default and AVX2
 // (no FMA: the same arithmetic lane by lane, so the same bits): from
 // x = 16 with P, Q to a₁₃, from x = 35 to a₇.
-void hankel_row_long_default(const detail::HankelRow& h, std::size_t b, std::size_t e) { detail::hankel_row<detail::kHankelLongTerms>(h, b, e); }
-void hankel_row_short_default(const detail::HankelRow& h, std::size_t b, std::size_t e) { detail::hankel_row<detail::kHankelShortTerms>(h, b, e); }
-RAILVIB_TARGET("avx2") void hankel_row_long_avx2(const detail::HankelRow& h, std::size_t b, std::size_t e) { detail::hankel_row<detail::kHankelLongTerms>(h, b, e); }
-RAILVIB_TARGET("avx2") void hankel_row_short_avx2(const detail::HankelRow& h, std::size_t b, std::size_t e) { detail::hankel_row<detail::kHankelShortTerms>(h, b, e); }
+void hankel_row_default(const detail::HankelRow& h, std::size_t begin, std::size_t mid, std::size_t end) {
+  detail::hankel_row<detail::kHankelLongTerms, detail::kHankelShortTerms>(h, begin, mid, end);
+}
+RAILVIB_TARGET("avx2") void hankel_row_avx2(const detail::HankelRow& h, std::size_t begin, std::size_t mid, std::size_t end) {
+  detail::hankel_row<detail::kHankelLongTerms, detail::kHankelShortTerms>(h, begin, mid, end);
+}
 
 // Coefficient of k⁻³ in G_zz(k) − zz/k at large k (top layer), by
 // Richardson extrapolation of two evaluations beyond the layering's reach.
@@ -251,9 +253,9 @@ std::vector<Complex> surface_response_grid(const LayeredSoil& soil, const Source
     std::size_t i_short = i;
     while (i_short < count && x_at(i_short) < detail::kHankelShortFrom) ++i_short;
     const detail::HankelRow row{k, r0, dr, f.real(), f.imag(), inv_r.data(), inv_sqrt_r.data(), sum_re.data(), sum_im.data()};
-    const bool avx2 = numeric::cpu_has_avx2();
-    if (i < i_short) (avx2 ? hankel_row_long_avx2 : hankel_row_long_default)(row, i, i_short);
-    if (i_short < count) (avx2 ? hankel_row_short_avx2 : hankel_row_short_default)(row, i_short, count);
+    if (i == count) continue;
+    if (numeric::cpu_has_avx2()) hankel_row_avx2(row, i, i_short, count);
+    else hankel_row_default(row, i, i_short, count);
   }
   for (std::size_t i = 0; i < count; ++i) {
     sum[i] += Complex(sum_re[i], sum_im[i]);
