@@ -250,10 +250,10 @@ std::vector<Complex> surface_response_grid(const LayeredSoil& soil, const Source
     auto x_at = [&](std::size_t i) { return k * (r0 + dr * static_cast<double>(i)); };
     std::size_t i = 0;
     for (; i < count && x_at(i) < detail::kHankelLongFrom; ++i) sum[i] += f * bessel_j0(x_at(i));
+    if (i == count) continue;
     std::size_t i_short = i;
     while (i_short < count && x_at(i_short) < detail::kHankelShortFrom) ++i_short;
     const detail::HankelRow row{k, r0, dr, f.real(), f.imag(), inv_r.data(), inv_sqrt_r.data(), sum_re.data(), sum_im.data()};
-    if (i == count) continue;
     if (numeric::cpu_has_avx2()) hankel_row_avx2(row, i, i_short, count);
     else hankel_row_default(row, i, i_short, count);
   }

@@ -66,7 +66,7 @@ struct SurfaceResponse {
 
 /// Vertical displacement on a uniform grid of distances r_i = r0 + i·dr,
 /// i < count (r0 > 0), for a point or disc load: the same integral as
-/// surface_response, with J0 at kr > 25 from its Hankel expansion advanced
+/// surface_response, with J0 at kr ≥ 16 from its Hankel expansion advanced
 /// along the grid by phase rotation (several times faster; relative
 /// difference below 1e-7). Interpolate it (4-point Lagrange) for tables.
 [[nodiscard]] std::vector<Complex> surface_response_grid(const LayeredSoil& soil, const Source& source, double r0_m,
