@@ -85,7 +85,7 @@ inline HankelPQ hankel_pq_j0_short(double u) {
 }
 
 /// The same to a₁₃, for x ≥ 16 (the first omitted term, a₁₄ u¹⁴ √(2/(πx)),
-/// is 2.2e-13 there): the grid's loop takes it over Boost's kernel on
+/// is 3.3e-13 there; 1.9e-13 measured): the grid's loop takes it over Boost's kernel on
 /// 16 ≤ x < 35, where vectorised multiply-adds are cheaper than a call.
 inline constexpr double kHankelLongFrom = 16;
 inline constexpr int kHankelLongTerms = 13;
