@@ -43,6 +43,7 @@ find_package(SuiteSparse REQUIRED COMPONENTS KLU)
 find_package(tomlplusplus REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
+pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip)  # .npz time series (io/npz.hpp); Debian: libzip-dev
 find_package(Threads REQUIRED)
 find_package(OpenSSL 1.1 REQUIRED COMPONENTS Crypto)  # SHA-256 of a run's inputs (io/provenance.hpp)
 

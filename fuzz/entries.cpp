@@ -14,6 +14,7 @@
 #include <railvib/analysis/time_series.hpp>
 #include <railvib/campaign/plan.hpp>
 #include <railvib/irregularity/rail_profile.hpp>
+#include <railvib/io/run_output.hpp>
 #include <railvib/soil/ground_forces.hpp>
 #include <railvib/study/sections.hpp>
 #include <railvib/study/study.hpp>
@@ -146,7 +147,7 @@ int csv_entry(const std::uint8_t* data, std::size_t size) {
   try {
     switch (reader) {
       case CsvReader::analyze: (void)analysis::read_time_series(file, header_columns(text)); break;
-      case CsvReader::ground_forces: (void)soil::read_ground_forces(file); break;
+      case CsvReader::ground_forces: (void)io::read_ground_forces(file); break;
       case CsvReader::profile: (void)irregularity::measured_profile(file); break;
     }
   } catch (const InputError& e) {

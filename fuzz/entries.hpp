@@ -22,7 +22,7 @@ int composition_entry(const std::uint8_t* data, std::size_t size);
 
 /// A CSV through one of the CSV readers, chosen by the first byte (mod 3):
 /// 0 `railvib analyze` (analysis::read_time_series, every non-time column of
-/// the header), 1 `railvib freefield --forces` (soil::read_ground_forces),
+/// the header), 1 `railvib freefield --forces` (io::read_ground_forces),
 /// 2 a measured irregularity profile (irregularity::measured_profile). The
 /// rest of the bytes is the file.
 int csv_entry(const std::uint8_t* data, std::size_t size);

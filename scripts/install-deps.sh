@@ -10,7 +10,7 @@ packages=(
   libtomlplusplus-dev catch2 gnuplot-nox
   pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib
   python3-venv python3-pip python3-setuptools python3-wheel
-  libssl-dev
+  libssl-dev libzip-dev
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -7,13 +7,12 @@
 #include <cmath>
 #include <iostream>
 #include <optional>
+#include <tuple>
 #include <utility>
 
-#include <railvib/analysis/attenuation.hpp>
-#include <railvib/analysis/vibration_metrics.hpp>
-#include <railvib/campaign/case_files.hpp>
-#include <railvib/io/csv.hpp>
+#include <railvib/analysis/receiver_metrics.hpp>
 #include <railvib/io/output_dir.hpp>
+#include <railvib/io/run_output.hpp>
 #include <railvib/soil/abaqus_loads.hpp>
 #include <railvib/track/quasi_static_passage.hpp>
 #include <railvib/soil/free_field.hpp>
@@ -100,7 +99,7 @@ int run_freefield(int argc, char** argv) {
     const double T = duration > 0 ? duration : (lead_in + model.flexible_end_x() + length + 10) / v;
     forces = track::synthetic_ground_forces(model, axles, v, dt, T, lead_in);
   } else {
-    forces = soil::read_ground_forces(forces_file);
+    forces = io::read_ground_forces(forces_file);
   }
   for (int s : forces.sleeper) {
     if (s >= tc.sleepers) throw InputError({forces_file.string(), 1, 1}, "sleeper_" + std::to_string(s), "beyond the track's sleepers");
@@ -112,29 +111,22 @@ int run_freefield(int argc, char** argv) {
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   io::OutputDir out(args.output);
-  campaign::write_ground_velocity(out.file("ground_velocity.csv"), r.time_s, sc.receivers_m, r.velocity_m_s);
-  std::vector<double> ppv, kb;
-  for (std::size_t j = 0; j < r.velocity_m_s.size(); ++j) {
-    const auto m = analysis::vibration_metrics(r.velocity_m_s[j], forces.dt_s(), 1e3);
-    ppv.push_back(m.ppv);
-    kb.push_back(m.kb_fmax);
-    std::cout << "  receiver " << sc.receivers_m[j] << " m: PPV " << ppv.back() * 1e3 << " mm/s, KB_Fmax " << kb.back() << "\n";
-  }
-  campaign::write_receiver_metrics(out.file("metrics.csv"), sc.receivers_m, ppv, kb);
+  io::write_ground_velocity(out.file("ground_velocity.csv"), r.time_s, sc.receivers_m, r.velocity_m_s);
+  const auto m = analysis::receiver_metrics(sc.receivers_m, r.velocity_m_s, forces.dt_s());
+  for (std::size_t j = 0; j < r.velocity_m_s.size(); ++j)
+    std::cout << "  receiver " << sc.receivers_m[j] << " m: PPV " << m.ppv_m_s[j] * 1e3 << " mm/s, KB_Fmax " << m.kb_fmax[j] << "\n";
+  analysis::write_receiver_metrics(out.file("metrics.csv"), sc.receivers_m, m.ppv_m_s, m.kb_fmax);
   if (sc.receivers_m.size() >= 3) {
-    std::optional<analysis::PowerLawFit> fits[2];
-    for (int q = 0; q < 2; ++q) {
-      const char* name = q == 0 ? "ppv_m_s" : "kb_fmax";
-      try {
-        fits[q] = analysis::fit_power_law(sc.receivers_m, q == 0 ? ppv : kb);
-        std::cout << "  " << name << " ~ d^-" << fits[q]->n << " (r2 " << fits[q]->r2 << ")\n";
-      } catch (const InputError& e) {
-        std::cerr << "railvib freefield: warning: no attenuation fit for " << name << ": " << e.what() << "\n";
+    for (const auto& [name, fit, why] : {std::tuple{"ppv_m_s", &m.ppv_fit, &m.ppv_fit_error}, std::tuple{"kb_fmax", &m.kb_fit, &m.kb_fit_error}}) {
+      if (*fit) {
+        std::cout << "  " << name << " ~ d^-" << (*fit)->n << " (r2 " << (*fit)->r2 << ")\n";
+      } else {
+        std::cerr << "railvib freefield: warning: no attenuation fit for " << name << ": " << *why << "\n";
       }
     }
-    campaign::write_attenuation(out.file("attenuation.csv"), fits[0], fits[1]);
+    analysis::write_attenuation(out.file("attenuation.csv"), m.ppv_fit, m.kb_fit);
   }
-  if (synthetic || abaqus) soil::write_ground_forces(forces, out.file("ground_forces.csv"));
+  if (synthetic || abaqus) io::write_ground_forces(forces, out.file("ground_forces.csv"));
   if (abaqus) soil::write_abaqus_loads(forces, out.file("ground_forces_abaqus.inp"));
   out.commit();
   std::cout << "freefield: " << forces.sleeper.size() << " sleepers, " << forces.time_s.size() << " samples, "

@@ -9,8 +9,8 @@
 #include <iostream>
 #include <sstream>
 
-#include <railvib/analysis/vibration_metrics.hpp>
-#include <railvib/campaign/case_files.hpp>
+#include <railvib/analysis/receiver_metrics.hpp>
+#include <railvib/io/run_output.hpp>
 #include <railvib/io/csv.hpp>
 #include <railvib/io/gnuplot.hpp>
 #include <railvib/io/output_dir.hpp>
@@ -127,15 +127,11 @@ int run_moving_load(int argc, char** argv) {
   for (double u : r.rail_displacement_m) rail_max = std::max(rail_max, std::abs(u));
   std::cout << "  " << setup.options.speed_m_s * 3.6 << " km/h: rail displacement max " << rail_max * 1e3 << " mm\n";
   if (!receivers.empty()) {
-    campaign::write_ground_velocity(out.file("ground_velocity.csv"), r.time_s, receivers, r.ground_velocity_m_s);
-    std::vector<double> ppv, kb;
-    for (std::size_t j = 0; j < receivers.size(); ++j) {
-      const auto m = analysis::vibration_metrics(r.ground_velocity_m_s[j], r.dt_s, 1e3);
-      ppv.push_back(m.ppv);
-      kb.push_back(m.kb_fmax);
-      std::cout << "  receiver " << receivers[j] << " m: PPV " << m.ppv * 1e3 << " mm/s, KB_Fmax " << m.kb_fmax << "\n";
-    }
-    campaign::write_receiver_metrics(out.file("metrics.csv"), receivers, ppv, kb);
+    io::write_ground_velocity(out.file("ground_velocity.csv"), r.time_s, receivers, r.ground_velocity_m_s);
+    const auto m = analysis::receiver_metrics(receivers, r.ground_velocity_m_s, r.dt_s, false);
+    for (std::size_t j = 0; j < receivers.size(); ++j)
+      std::cout << "  receiver " << receivers[j] << " m: PPV " << m.ppv_m_s[j] * 1e3 << " mm/s, KB_Fmax " << m.kb_fmax[j] << "\n";
+    analysis::write_receiver_metrics(out.file("metrics.csv"), receivers, m.ppv_m_s, m.kb_fmax);
   }
   out.commit();
   std::cout << "moving-load: " << r.grid.count << " wavenumbers over " << r.grid.window_m << " m (k_max "

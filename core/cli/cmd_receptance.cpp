@@ -4,7 +4,7 @@
 #include <iostream>
 #include <sstream>
 
-#include <railvib/campaign/case_files.hpp>
+#include <railvib/io/run_output.hpp>
 #include <railvib/io/csv.hpp>
 #include <railvib/io/gnuplot.hpp>
 #include <railvib/io/output_dir.hpp>
@@ -60,7 +60,7 @@ int run_receptance(int argc, char** argv) {
   const track::Receptance r = track::track_receptance(model, f, threads);
 
   io::OutputDir out(args.output);
-  campaign::write_receptance(out.file("receptance.csv"), f, r);
+  io::write_receptance(out.file("receptance.csv"), f, r);
   if (plot) cli::plot(out, "receptance", "receptance", plot_script(study.title + " - " + study.foundation->model + " foundation"));
   out.commit();
   std::cout << "receptance: " << f.size() << " frequencies, " << model.dofs() << " track DOFs -> "

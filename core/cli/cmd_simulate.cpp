@@ -3,11 +3,10 @@
 #include <iostream>
 #include <sstream>
 
-#include <railvib/campaign/case_files.hpp>
 #include <railvib/study/study.hpp>
-#include <railvib/io/csv.hpp>
 #include <railvib/io/gnuplot.hpp>
 #include <railvib/io/output_dir.hpp>
+#include <railvib/io/run_output.hpp>
 
 #include "cli.hpp"
 
@@ -53,8 +52,8 @@ int run_simulate(int argc, char** argv) {
   const coupled::SimulationResult r = coupled::simulate(study);
 
   io::OutputDir out(args.output);
-  campaign::write_time_table(out.file("ground_forces.csv"), "sleeper_", r.time_s, r.ground_force_n);
-  campaign::write_time_table(out.file("contact_forces.csv"), "wheelset_", r.time_s, r.contact_force_n);
+  io::write_time_table(out.file("ground_forces.csv"), "sleeper_", r.time_s, r.ground_force_n);
+  io::write_time_table(out.file("contact_forces.csv"), "wheelset_", r.time_s, r.contact_force_n);
   if (plot) cli::plot(out, "simulate", "simulation", plot_script(study.title, study.require_track().sleepers / 2));
   out.commit();
   std::cout << "simulate: " << r.steps << " steps, " << r.time_s.size() << " samples, static equilibrium in "

@@ -1,5 +1,6 @@
 # SPDX-License-Identifier: BSD-3-Clause
 # railvib::io: what the commands write around the physics: the atomic output
-# folder and the gnuplot launcher (CSV numbers are the kernel's, io/csv.hpp).
+# folder, the files of a run (io/run_output.hpp: CSV or .npz through libzip)
+# and the gnuplot launcher (CSV numbers are the kernel's, io/csv.hpp).
 railvib_library(io)
-target_link_libraries(railvib_io PUBLIC railvib_kernel PRIVATE OpenSSL::Crypto)
+target_link_libraries(railvib_io PUBLIC railvib_kernel PRIVATE OpenSSL::Crypto PkgConfig::LIBZIP)

@@ -15,6 +15,7 @@
 
 #include <railvib/io/csv.hpp>
 #include <railvib/soil/abaqus_loads.hpp>
+#include <railvib/io/run_output.hpp>
 #include <railvib/soil/ground_forces.hpp>
 #include <railvib/track/quasi_static_passage.hpp>
 
@@ -93,8 +94,8 @@ TEST_CASE("ground_forces.csv: what is written reads back, and bad files are refu
   g.sleeper = {3, 17};
   g.force_n = {{1.0, 2.5, -3.25, 1e5, 0.1, 1.0 / 3, 7.0}, {0.0, 1e-12, 2.0, -7.5, 1e300, 42.0, -0.0}};
   const auto file = tmp.path / "ground_forces.csv";
-  soil::write_ground_forces(g, file);
-  const auto back = soil::read_ground_forces(file);
+  io::write_ground_forces(g, file);
+  const auto back = io::read_ground_forces(file);
   CHECK(back.time_s == g.time_s);
   CHECK(back.sleeper == g.sleeper);
   CHECK(back.force_n == g.force_n);  // shortest round-trip numbers: the same doubles
@@ -104,7 +105,7 @@ TEST_CASE("ground_forces.csv: what is written reads back, and bad files are refu
     const auto p = tmp.path / "bad.csv";
     { std::ofstream(p) << text; }
     try {
-      (void)soil::read_ground_forces(p);
+      (void)io::read_ground_forces(p);
     } catch (const InputError& e) {
       return std::string(e.what());
     }
@@ -119,7 +120,7 @@ TEST_CASE("ground_forces.csv: what is written reads back, and bad files are refu
     CHECK_THAT(error(std::string("time_s,") + bad + "\n0,1\n0.001,2\n"), Contains(name) && Contains(bad) && Contains("bad sleeper index"));
   CHECK_THAT(error("time_s\n0\n0.001\n"), Contains(name) && Contains("no sleeper_<index> columns"));
   CHECK_THAT(error("sleeper_0\n1\n2\n"), Contains(name) && Contains("time_s"));
-  CHECK_THROWS_WITH(soil::read_ground_forces(tmp.path / "missing.csv"), Contains("missing.csv"));
+  CHECK_THROWS_WITH(io::read_ground_forces(tmp.path / "missing.csv"), Contains("missing.csv"));
 }
 
 TEST_CASE("The ABAQUS export holds one amplitude and one load per sleeper, with the very same numbers", "[fast][soil][ground-forces]") {

@@ -12,6 +12,7 @@
 
 #include <railvib/io/csv.hpp>
 #include <railvib/propagation/free_field.hpp>
+#include <railvib/io/run_output.hpp>
 #include <railvib/soil/ground_forces.hpp>
 
 #include "study_campaign/short_study.hpp"
@@ -53,7 +54,7 @@ void check_campaign_site(int sleepers) {
   CHECK(slurp(dir.path / "freefield" / "ground_velocity.csv") == slurp(campaign_csv));
 
   // The library on a site written here: short_study.hpp's soil and receivers.
-  const auto forces = soil::read_ground_forces(forces_csv);
+  const auto forces = io::read_ground_forces(forces_csv);
   const propagation::Site site{{soil::Layer{0, 300e6, 0.3, 2000, 0.03}}, {}, 0.6, sleepers / 2, {8.0, 16.0, 32.0}};
   const propagation::FreeFieldModel model(site, forces.sleeper, forces.time_s.size(), forces.dt_s(), {.f_max_hz = 80, .impulse_s = 1});
   const auto lib = model.velocity(forces);

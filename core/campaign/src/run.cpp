@@ -12,7 +12,7 @@
 #include <mutex>
 #include <optional>
 
-#include <railvib/analysis/vibration_metrics.hpp>
+#include <railvib/analysis/receiver_metrics.hpp>
 #include <railvib/campaign/case_files.hpp>
 #include <railvib/campaign/case_record.hpp>
 #include <railvib/campaign/spectral_peak.hpp>
@@ -284,9 +284,7 @@ void run_case(const Plan& plan, const Case& k, Study st, const fs::path& dir, Fr
       write_time_table(dir / "ground_forces.csv", "sleeper_", r.time_s, r.ground_force_n);
     } else {
       // Further samples keep the central sleeper only (160 columns per sample add up).
-      io::CsvWriter csv(dir / "central_force.csv", {"time_s", "sleeper_" + std::to_string(c.central_sleeper)});
-      for (std::size_t s = 0; s < c.time_s.size(); ++s) csv.row({c.time_s[s], c.central_force_n[s]});
-      csv.close();
+      io::write_table(dir / "central_force.csv", {"time_s", "sleeper_" + std::to_string(c.central_sleeper)}, {c.time_s, c.central_force_n});
     }
     write_time_table(dir / "contact_forces.csv", "wheelset_", r.time_s, r.contact_force_n);
     forces = coupled::to_ground_forces(r);
@@ -302,20 +300,14 @@ void run_case(const Plan& plan, const Case& k, Study st, const fs::path& dir, Fr
   const auto r = model->velocity(forces, 1);
   c.receivers_m = model->site().receivers_m;
   c.velocity_m_s = r.velocity_m_s;
-  for (const auto& v : c.velocity_m_s) {
-    const auto vm = analysis::vibration_metrics(v, c.dt_s, 1e3);
-    c.ppv_m_s.push_back(vm.ppv);
-    c.kb_fmax.push_back(vm.kb_fmax);
-  }
-  if (c.receivers_m.size() >= 3) {
-    try {
-      c.ppv_fit = analysis::fit_power_law(c.receivers_m, c.ppv_m_s);
-      c.kb_fit = analysis::fit_power_law(c.receivers_m, c.kb_fmax);
-      c.has_fits = true;
-    } catch (const InputError&) {
-      c.has_fits = false;  // e.g. a silent receiver: no fit, reported as missing
-    }
-  }
+  auto m = analysis::receiver_metrics(c.receivers_m, c.velocity_m_s, c.dt_s);
+  c.ppv_m_s = std::move(m.ppv_m_s);
+  c.kb_fmax = std::move(m.kb_fmax);
+  // Both fits or none (e.g. a silent receiver: no fit, reported as missing).
+  // (As the record always held: the PPV fit when it was made, the KB one when both were.)
+  c.has_fits = m.ppv_fit && m.kb_fit;
+  if (m.ppv_fit) c.ppv_fit = *m.ppv_fit;
+  if (c.has_fits) c.kb_fit = *m.kb_fit;
   const auto s = padded_spectrum(c.velocity_m_s.front(), c.dt_s);
   c.velocity_peak_hz = peak_in_band(s, 2.0, std::min(100.0, 0.45 / c.dt_s)).frequency_hz;
   write_free_field(dir, c);

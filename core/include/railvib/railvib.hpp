@@ -43,7 +43,11 @@
 #include <railvib/analysis/din4150.hpp>
 #include <railvib/analysis/spectrum.hpp>
 #include <railvib/analysis/third_octave.hpp>
+#include <railvib/analysis/receiver_metrics.hpp>
 #include <railvib/analysis/vibration_metrics.hpp>
+
+// The files of a run (CSV or .npz time series) and reading them back.
+#include <railvib/io/run_output.hpp>
 
 // Study files and what they run.
 #include <railvib/study/simulation.hpp>
