@@ -21,6 +21,15 @@ void add_study_options(po::options_description& options, po::positional_options_
   positional.add("study", 1);
 }
 
+void add_format_option(po::options_description& options, io::SeriesFormat& format) {
+  options.add_options()("format", po::value<std::string>()->default_value("csv")->notifier([&format](const std::string& v) {
+    const auto f = io::parse_series_format(v);
+    if (!f) throw po::error("--format: unknown format '" + v + "' (expected csv or npz)");
+    format = *f;
+  }), "file format of the time series: csv (text, the default) or npz (NumPy's zip of float64 arrays, deflated; "
+      "numpy.load reads it; docs/outputs.md)");
+}
+
 bool parse(int argc, char** argv, const std::string& usage, const std::string& description,
            po::options_description& options, const po::positional_options_description& positional) {
   options.add_options()("help,h", "show this help");

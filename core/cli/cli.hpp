@@ -11,6 +11,7 @@
 #include <boost/program_options.hpp>
 
 #include <railvib/io/output_dir.hpp>
+#include <railvib/io/run_output.hpp>
 
 namespace railvib::cli {
 
@@ -33,6 +34,10 @@ struct StudyArgs {
 /// Adds STUDY (positional), -o/--output and --set to `options`.
 void add_study_options(po::options_description& options, po::positional_options_description& positional,
                        StudyArgs& args, const char* default_output);
+
+/// Adds --format csv|npz: the file format of the time series a command
+/// writes (docs/outputs.md); `format` is set to the choice, csv by default.
+void add_format_option(po::options_description& options, io::SeriesFormat& format);
 
 /// Parses argv; returns false after printing help when --help was given.
 /// Throws po::error on a usage error.

@@ -26,6 +26,7 @@
 #include <railvib/analysis/vibration_metrics.hpp>
 #include <railvib/core/error.hpp>
 #include <railvib/io/csv.hpp>
+#include <railvib/io/run_output.hpp>
 #include <railvib/io/gnuplot.hpp>
 #include <railvib/io/output_dir.hpp>
 
@@ -114,6 +115,7 @@ std::string hz6(double dt_s) {
 
 std::vector<std::string> header_of(const std::filesystem::path& file) {
   if (!std::filesystem::is_regular_file(file)) throw InputError({file.string(), 0, 0}, "", "no such file");
+  if (io::is_npz(file)) return io::read_table(file).names;
   std::ifstream in(file);
   std::string line;
   std::getline(in, line);
@@ -515,7 +517,7 @@ int run_analyze(int argc, char** argv) {
   po::positional_options_description positional;
   Args a;
   options.add_options()
-    ("csv", po::value<std::filesystem::path>(&a.csv)->required(), "input CSV: a uniform time column and value columns")
+    ("csv", po::value<std::filesystem::path>(&a.csv)->required(), "input time series, CSV or .npz (by its extension): a uniform time column and value columns")
     ("output,o", po::value<std::filesystem::path>(&a.output)->default_value("analyze-out"),
      "output folder; written only when the command succeeds")
     ("column,c", po::value<std::string>(&a.column), "column to analyse (default: the first of --columns)")
@@ -557,7 +559,7 @@ int run_analyze(int argc, char** argv) {
      "geometric exponent of the Bornitz fit, or 'free' to fit it")
     ("no-plot", po::bool_switch()->notifier([&](bool v) { a.plot = !v; }), "skip the PNG plots");
   positional.add("csv", 1);
-  if (!parse(argc, argv, "railvib analyze CSV [--column NAME] [-o DIR] [--compare MEASURED.csv [--shift S]] [options]",
+  if (!parse(argc, argv, "railvib analyze FILE.csv|FILE.npz [--column NAME] [-o DIR] [--compare MEASURED.csv [--shift S]] [options]",
              "Signal metrics of a time series: single-sided amplitude spectrum (spectrum.csv),\n"
              "Welch PSD (psd.csv), one-third-octave bands IEC 61260-1 (third_octave.csv), DIN 4150-2\n"
              "KB_F(t) (kb.csv, kb_cycles.csv; from the velocity in mm/s), PPV, RMS, levels, KB_Fmax,\n"

@@ -33,9 +33,11 @@ int run_freefield(int argc, char** argv) {
   std::optional<double> speed_given, dt_given, duration_given;
   auto into = [](std::optional<double>& o) { return po::value<double>()->notifier([&o](double v) { o = v; }); };
   propagation::FreeFieldOptions ff;
+  io::SeriesFormat format = io::SeriesFormat::csv;
   add_study_options(options, positional, args, "freefield-out");
+  add_format_option(options, format);
   options.add_options()
-    ("forces", po::value<std::filesystem::path>(&forces_file), "ground_forces.csv (time_s, sleeper_<index>; N, positive downward)")
+    ("forces", po::value<std::filesystem::path>(&forces_file), "ground_forces.csv or .npz (time_s, sleeper_<index>; N, positive downward)")
     ("synthetic", po::bool_switch(&synthetic), "use a quasi-static moving-load passage (the track's static influence line on its foundation) instead of --forces")
     ("rigid-subgrade", po::bool_switch(&rigid_subgrade), "with --synthetic: the influence line of the track on a rigid subgrade instead of on the study's foundation (docs/soil.md)")
     ("axles", po::value<std::filesystem::path>(&axles_file), "with --synthetic: static_loads.csv of `railvib vehicle` (default: a Thalys-like train)")
@@ -44,14 +46,15 @@ int run_freefield(int argc, char** argv) {
     ("duration", into(duration_given), "with --synthetic: record length [s] (default 0: until the train has left)")
     ("f-max", po::value<double>(&ff.f_max_hz)->default_value(250), "highest frequency [Hz]")
     ("impulse-duration", po::value<double>(&ff.impulse_s)->default_value(2.0), "assumed soil impulse-response length [s] (padding, coarse grid)")
-    ("abaqus", po::bool_switch(&abaqus), "also export the forces: ground_forces.csv and ground_forces_abaqus.inp")
+    ("abaqus", po::bool_switch(&abaqus), "also export the forces: ground_forces.csv (.npz with --format npz) and ground_forces_abaqus.inp")
     ("threads", po::value<int>(&ff.threads)->default_value(0), "worker threads (0: all cores)");
   if (!parse(argc, argv, "railvib freefield STUDY (--forces FILE | --synthetic) [-o DIR] [--set key=value]...",
              "Vertical ground velocity at the [soil] receivers (m from the track centre line,\n"
              "abreast of the central sleeper) from per-sleeper ground forces: FFT, soil transfer\n"
              "functions from every sleeper footprint ([track.sleeper] length, width), sum, inverse FFT.\n"
              "Writes ground_velocity.csv (time_s, receiver_<d>m; m/s, upward), metrics.csv\n"
-             "(receiver_m, ppv_m_s, kb_fmax) and attenuation.csv (power-law fits y = A d^-n).",
+             "(receiver_m, ppv_m_s, kb_fmax) and attenuation.csv (power-law fits y = A d^-n);\n"
+             "with --format npz, ground_velocity.npz (the same columns as float64 arrays).",
              options, positional)) {
     return 0;
   }
@@ -111,7 +114,7 @@ int run_freefield(int argc, char** argv) {
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   io::OutputDir out(args.output);
-  io::write_ground_velocity(out.file("ground_velocity.csv"), r.time_s, sc.receivers_m, r.velocity_m_s);
+  io::write_ground_velocity(out.file(io::series_file("ground_velocity", format)), r.time_s, sc.receivers_m, r.velocity_m_s);
   const auto m = analysis::receiver_metrics(sc.receivers_m, r.velocity_m_s, forces.dt_s());
   for (std::size_t j = 0; j < r.velocity_m_s.size(); ++j)
     std::cout << "  receiver " << sc.receivers_m[j] << " m: PPV " << m.ppv_m_s[j] * 1e3 << " mm/s, KB_Fmax " << m.kb_fmax[j] << "\n";
@@ -126,7 +129,7 @@ int run_freefield(int argc, char** argv) {
     }
     analysis::write_attenuation(out.file("attenuation.csv"), m.ppv_fit, m.kb_fit);
   }
-  if (synthetic || abaqus) io::write_ground_forces(forces, out.file("ground_forces.csv"));
+  if (synthetic || abaqus) io::write_ground_forces(forces, out.file(io::series_file("ground_forces", format)));
   if (abaqus) soil::write_abaqus_loads(forces, out.file("ground_forces_abaqus.inp"));
   out.commit();
   std::cout << "freefield: " << forces.sleeper.size() << " sleepers, " << forces.time_s.size() << " samples, "

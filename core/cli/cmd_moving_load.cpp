@@ -63,7 +63,9 @@ int run_moving_load(int argc, char** argv) {
   StudyArgs args;
   std::string speeds_text;
   int threads = 0;
+  io::SeriesFormat format = io::SeriesFormat::csv;
   add_study_options(options, positional, args, "moving-load-out");
+  add_format_option(options, format);
   options.add_options()
     ("speeds-kmh", po::value<std::string>(&speeds_text), "LO:HI:N: one passage per speed, writes critical_speed.csv and critical_speed.png instead of the time series")
     ("threads", po::value<int>(&threads)->default_value(0), "worker threads over wavenumbers (0: all cores)");
@@ -74,6 +76,7 @@ int run_moving_load(int argc, char** argv) {
              "(up to 1500 km/h). Options in [moving_load] (docs/study-file.md). Writes\n"
              "rail_displacement.csv (time_s, displacement_m; positive down), ground_velocity.csv\n"
              "(time_s, receiver_<d>m; m/s, upward) and metrics.csv (receiver_m, ppv_m_s, kb_fmax);\n"
+             "with --format npz, the two time series as .npz (float64 arrays, same columns);\n"
              "with --speeds-kmh, critical_speed.csv (speed_kmh, rail_displacement_max_m,\n"
              "ppv_<d>m_m_s...) and critical_speed.png with the top layer's Rayleigh speed marked.",
              options, positional)) {
@@ -120,14 +123,12 @@ int run_moving_load(int argc, char** argv) {
 
   const auto r = propagation::moving_load_response(setup.model, setup.axles, setup.options);
   io::OutputDir out(args.output);
-  io::CsvWriter rail(out.file("rail_displacement.csv"), {"time_s", "displacement_m"});
-  for (std::size_t i = 0; i < r.time_s.size(); ++i) rail.row({r.time_s[i], r.rail_displacement_m[i]});
-  rail.close();
+  io::write_table(out.file(io::series_file("rail_displacement", format)), {"time_s", "displacement_m"}, {r.time_s, r.rail_displacement_m});
   double rail_max = 0;
   for (double u : r.rail_displacement_m) rail_max = std::max(rail_max, std::abs(u));
   std::cout << "  " << setup.options.speed_m_s * 3.6 << " km/h: rail displacement max " << rail_max * 1e3 << " mm\n";
   if (!receivers.empty()) {
-    io::write_ground_velocity(out.file("ground_velocity.csv"), r.time_s, receivers, r.ground_velocity_m_s);
+    io::write_ground_velocity(out.file(io::series_file("ground_velocity", format)), r.time_s, receivers, r.ground_velocity_m_s);
     const auto m = analysis::receiver_metrics(receivers, r.ground_velocity_m_s, r.dt_s, false);
     for (std::size_t j = 0; j < receivers.size(); ++j)
       std::cout << "  receiver " << receivers[j] << " m: PPV " << m.ppv_m_s[j] * 1e3 << " mm/s, KB_Fmax " << m.kb_fmax[j] << "\n";

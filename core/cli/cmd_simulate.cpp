@@ -36,15 +36,18 @@ int run_simulate(int argc, char** argv) {
   po::positional_options_description positional;
   StudyArgs args;
   bool plot = true;
+  io::SeriesFormat format = io::SeriesFormat::csv;
   add_study_options(options, positional, args, "simulate-out");
-  options.add_options()("no-plot", po::bool_switch()->notifier([&](bool v) { plot = !v; }), "skip the PNG plot");
+  add_format_option(options, format);
+  options.add_options()("no-plot", po::bool_switch()->notifier([&](bool v) { plot = !v; }), "skip the PNG plot (none with --format npz)");
   if (!parse(argc, argv, "railvib simulate STUDY [-o DIR] [--set key=value]...",
              "Coupled vehicle/track simulation: static equilibrium under gravity, then time\n"
              "integration with the [simulation] integrator plugin, the vehicle of [vehicle]\n"
              "riding at speed_kmh over the [track] on its [foundation] and the rail profile of\n"
              "[irregularity]. Writes ground_forces.csv (N, positive downward, one column per\n"
              "sleeper), contact_forces.csv (N, one column per wheelset, leading first) and\n"
-             "simulation.png.",
+             "simulation.png; with --format npz, ground_forces.npz and contact_forces.npz (the same\n"
+             "columns as float64 arrays) and no plot.",
              options, positional)) {
     return 0;
   }
@@ -52,9 +55,10 @@ int run_simulate(int argc, char** argv) {
   const coupled::SimulationResult r = coupled::simulate(study);
 
   io::OutputDir out(args.output);
-  io::write_time_table(out.file("ground_forces.csv"), "sleeper_", r.time_s, r.ground_force_n);
-  io::write_time_table(out.file("contact_forces.csv"), "wheelset_", r.time_s, r.contact_force_n);
-  if (plot) cli::plot(out, "simulate", "simulation", plot_script(study.title, study.require_track().sleepers / 2));
+  io::write_time_table(out.file(io::series_file("ground_forces", format)), "sleeper_", r.time_s, r.ground_force_n);
+  io::write_time_table(out.file(io::series_file("contact_forces", format)), "wheelset_", r.time_s, r.contact_force_n);
+  // gnuplot reads the CSV files only.
+  if (plot && format == io::SeriesFormat::csv) cli::plot(out, "simulate", "simulation", plot_script(study.title, study.require_track().sleepers / 2));
   out.commit();
   std::cout << "simulate: " << r.steps << " steps, " << r.time_s.size() << " samples, static equilibrium in "
             << r.static_newton_iterations << " Newton iterations -> " << out.target().string() << "\n";

@@ -118,6 +118,7 @@ int run_study(int argc, char** argv) {
   int seeds = 0;
   campaign::RunOptions run;
   add_study_options(options, positional, args, "study-out");
+  add_format_option(options, run.series_format);
   options.add_options()
     ("threads", po::value<int>(&run.threads)->default_value(0), "runs at once (0: all cores; RAILVIB_THREADS if set); the results do not depend on it")
     ("f-max", po::value<double>(&run.free_field.f_max_hz)->default_value(250), "free field: highest frequency [Hz]")
@@ -134,7 +135,8 @@ int run_study(int argc, char** argv) {
              "The paper's chain for every configuration of a campaign file (or one study file):\n"
              "receptance, simulation, free field at the receivers and analysis, on `seeds`\n"
              "irregularity samples plus a smooth rail, over any [sweep]. Writes DIR/<configuration>/\n"
-             "(the files of `railvib receptance`, `simulate` and `freefield`), statistics.csv,\n"
+             "(the files of `railvib receptance`, `simulate` and `freefield`; their time series as\n"
+             ".npz with --format npz), statistics.csv,\n"
              "summary.csv, figures/ and report.md. --set applies to every configuration's study.\n"
              "A run that fails is listed in summary.csv (status, error), the others go on, and the\n"
              "exit code is 3. Under mpirun the runs are shared among the ranks. See docs/study.md, docs/mpi.md.",

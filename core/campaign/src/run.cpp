@@ -31,8 +31,8 @@ using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 // The free-field files of `railvib freefield`.
-void write_free_field(const fs::path& dir, const CaseResult& c) {
-  write_ground_velocity(dir / "ground_velocity.csv", c.time_s, c.receivers_m, c.velocity_m_s);
+void write_free_field(const fs::path& dir, const CaseResult& c, io::SeriesFormat format) {
+  write_ground_velocity(dir / io::series_file("ground_velocity", format), c.time_s, c.receivers_m, c.velocity_m_s);
   write_receiver_metrics(dir / "metrics.csv", c.receivers_m, c.ppv_m_s, c.kb_fmax);
   if (c.has_fits) write_attenuation(dir / "attenuation.csv", c.ppv_fit, c.kb_fit);
 }
@@ -263,7 +263,7 @@ class PointStudies {
 
 // Simulation, free field and analysis of case `k`, its files in `dir`.
 void run_case(const Plan& plan, const Case& k, Study st, const fs::path& dir, FreeFieldModels& models, CaseResult& c,
-              const std::function<void(double)>& advance) {
+              io::SeriesFormat format, const std::function<void(double)>& advance) {
   constexpr double kSimulationShare = 0.7;  // of a case's progress bar (the rest: free field)
   (void)st.require_simulation();
   auto& sim = *st.simulation;
@@ -281,12 +281,12 @@ void run_case(const Plan& plan, const Case& k, Study st, const fs::path& dir, Fr
     c.train = train_geometry(vc.composition, vc.speed_m_s);
     spectral_lines(c);
     if (k.sample.smooth || k.folder == plan.point_folder(k.configuration, k.point)) {
-      write_time_table(dir / "ground_forces.csv", "sleeper_", r.time_s, r.ground_force_n);
+      write_time_table(dir / io::series_file("ground_forces", format), "sleeper_", r.time_s, r.ground_force_n);
     } else {
       // Further samples keep the central sleeper only (160 columns per sample add up).
-      io::write_table(dir / "central_force.csv", {"time_s", "sleeper_" + std::to_string(c.central_sleeper)}, {c.time_s, c.central_force_n});
+      io::write_table(dir / io::series_file("central_force", format), {"time_s", "sleeper_" + std::to_string(c.central_sleeper)}, {c.time_s, c.central_force_n});
     }
-    write_time_table(dir / "contact_forces.csv", "wheelset_", r.time_s, r.contact_force_n);
+    write_time_table(dir / io::series_file("contact_forces", format), "wheelset_", r.time_s, r.contact_force_n);
     forces = coupled::to_ground_forces(r);
   }
   advance(kSimulationShare);
@@ -310,7 +310,7 @@ void run_case(const Plan& plan, const Case& k, Study st, const fs::path& dir, Fr
   if (c.has_fits) c.kb_fit = *m.kb_fit;
   const auto s = padded_spectrum(c.velocity_m_s.front(), c.dt_s);
   c.velocity_peak_hz = peak_in_band(s, 2.0, std::min(100.0, 0.45 / c.dt_s)).frequency_hz;
-  write_free_field(dir, c);
+  write_free_field(dir, c, format);
   c.free_field_s = seconds_since(t0);
 }
 
@@ -439,7 +439,7 @@ CampaignResult run_plan(const Plan& plan, const fs::path& folder, const RunOptio
             name.starts_with(std::string(kCaseFailure) + ".tmp-"))
           fs::remove(e.path());
       }
-      run_case(plan, k, studies.case_study(i), dir, models, c, [&](double f) { advance(i, f, true); });
+      run_case(plan, k, studies.case_study(i), dir, models, c, options.series_format, [&](double f) { advance(i, f, true); });
       write_case_marker(dir, case_hash(plan, i, options.free_field), encode_case(c, shows_series(plan, i)));
     } catch (const Error& e) {
       c = CaseResult{};

@@ -30,6 +30,7 @@
 #include <railvib/analysis/attenuation.hpp>
 #include <railvib/campaign/plan.hpp>
 #include <railvib/campaign/train_geometry.hpp>
+#include <railvib/io/run_output.hpp>
 #include <railvib/soil/free_field.hpp>
 #include <railvib/track/receptance.hpp>
 
@@ -76,6 +77,9 @@ struct RunOptions {
   bool resume = false;
   /// Shares the cases among processes (nullptr: all in this one).
   CaseDistributor* distributor = nullptr;
+  /// File format of each run's time series (ground_forces, central_force,
+  /// contact_forces, ground_velocity); `railvib study --format`.
+  io::SeriesFormat series_format = io::SeriesFormat::csv;
 };
 
 /// The per-case numbers the statistics and the report use.
