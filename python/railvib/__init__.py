@@ -28,6 +28,7 @@ from ._railvib import (  # noqa: F401
     free_field,
     moving_load,
     plugins,
+    read_series,
     receptance,
     run_study,
     simulate,
@@ -39,5 +40,5 @@ __all__ = [
     "__version__",
     "Error", "InputError", "NumericalError", "PluginError",
     "Study", "Plugin", "Receptance", "Vehicle", "SimulationResult", "FreeFieldResult",
-    "plugins", "receptance", "vehicle", "simulate", "free_field", "moving_load", "run_study", "analysis",
+    "plugins", "read_series", "receptance", "vehicle", "simulate", "free_field", "moving_load", "run_study", "analysis",
 ]

@@ -15,6 +15,7 @@ from ._railvib import (
     free_field as free_field,
     moving_load as moving_load,
     plugins as plugins,
+    read_series as read_series,
     receptance as receptance,
     run_study as run_study,
     simulate as simulate,

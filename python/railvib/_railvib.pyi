@@ -107,8 +107,10 @@ class FreeFieldResult:
 
 __version__: str
 
-def free_field(study: Study, result: SimulationResult, f_max_hz: float = 250.0, impulse_s: float = 2.0,
+def free_field(study: Study, result: SimulationResult | _Path, f_max_hz: float = 250.0, impulse_s: float = 2.0,
                threads: int = 0, cache: bool = False, cache_dir: _Path | None = None) -> FreeFieldResult: ...
+
+def read_series(file: _Path) -> dict[str, _F64]: ...
 
 def moving_load(study: Study, speeds_kmh: Sequence[float] | None = None, threads: int = 0) -> dict[str, Any]: ...
 

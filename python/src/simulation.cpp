@@ -2,7 +2,9 @@
 // railvib.simulate(): the coupled run of a study (coupled::simulate(study,
 // observer), the function behind `railvib simulate`), recorded into
 // contiguous row-major storage that SimulationResult exposes as numpy views
-// (no copy); railvib.free_field(): the velocities at the [soil] receivers.
+// (no copy); railvib.free_field(): the velocities at the [soil] receivers,
+// from a run or from a ground-force file; railvib.read_series(): a time
+// series file of the CLI (CSV or .npz, io/run_output.hpp) as numpy arrays.
 //
 // Ctrl-C: the run holds no GIL; every kSignalCheckSamples output samples the
 // recorder takes the GIL and asks Python for pending signals. A
@@ -14,6 +16,7 @@
 #include <sstream>
 
 #include <railvib/campaign/study_run.hpp>
+#include <railvib/io/run_output.hpp>
 #include <railvib/soil/free_field.hpp>
 #include <railvib/study/study.hpp>
 
@@ -116,8 +119,10 @@ struct FreeFieldResult {
   double coarse_df_hz = 0;
 };
 
-FreeFieldResult free_field(const PyStudy& py_study, const SimulationResult& run, double f_max_hz, double impulse_s,
-                           int threads, bool cache, std::optional<std::filesystem::path> cache_dir) {
+// `forces` is called without the GIL.
+template <class Forces>
+FreeFieldResult free_field_of(const PyStudy& py_study, Forces&& forces_of, double f_max_hz, double impulse_s, int threads,
+                              bool cache, std::optional<std::filesystem::path> cache_dir) {
   const auto study = py_study.get();
   propagation::FreeFieldOptions options;
   options.f_max_hz = f_max_hz;
@@ -133,7 +138,10 @@ FreeFieldResult free_field(const PyStudy& py_study, const SimulationResult& run,
     if (sc.receivers_m.empty()) throw InputError(sc.where, "soil.receivers", "missing: the free field needs receiver distances");
     const soil::Footprint fp = study->free_field_footprint();
     const propagation::Site site{sc.layers, fp, tc.spacing_m, tc.sleepers / 2, sc.receivers_m};
-    const soil::GroundForces forces = ground_forces(run);
+    const soil::GroundForces forces = forces_of();
+    for (int s : forces.sleeper) {
+      if (s >= tc.sleepers) throw InputError("sleeper_" + std::to_string(s), "beyond the track's sleepers (" + std::to_string(tc.sleepers) + ")");
+    }
     // The CLI's cache (railvib study): the same folder, file names and keys.
     const std::filesystem::path dir = cache ? cache_dir.value_or(campaign::default_cache_dir()) : std::filesystem::path{};
     if (dir.empty()) return Out{propagation::free_field_velocity(forces, site, options), sc.receivers_m};
@@ -150,6 +158,23 @@ FreeFieldResult free_field(const PyStudy& py_study, const SimulationResult& run,
   out.n_fft = o.r.n_fft;
   out.coarse_frequencies = o.r.coarse_frequencies;
   out.coarse_df_hz = o.r.coarse_df_hz;
+  return out;
+}
+
+FreeFieldResult free_field(const PyStudy& study, const SimulationResult& run, double f_max_hz, double impulse_s, int threads,
+                           bool cache, std::optional<std::filesystem::path> cache_dir) {
+  return free_field_of(study, [&] { return ground_forces(run); }, f_max_hz, impulse_s, threads, cache, std::move(cache_dir));
+}
+
+FreeFieldResult free_field_file(const PyStudy& study, const std::filesystem::path& forces, double f_max_hz, double impulse_s,
+                                int threads, bool cache, std::optional<std::filesystem::path> cache_dir) {
+  return free_field_of(study, [&] { return io::read_ground_forces(forces); }, f_max_hz, impulse_s, threads, cache, std::move(cache_dir));
+}
+
+py::dict read_series(const std::filesystem::path& file) {
+  io::CsvTable t = without_gil([&] { return io::read_table(file); });
+  py::dict out;
+  for (std::size_t c = 0; c < t.names.size(); ++c) out[py::str(t.names[c])] = owning_array(std::move(t.columns[c]));
   return out;
 }
 
@@ -223,6 +248,16 @@ void bind_simulation(py::module_& m) {
         "transfer functions in the cache `railvib study` uses (cache_dir, else RAILVIB_CACHE_DIR,\n"
         "$XDG_CACHE_HOME/railvib or ~/.cache/railvib) and reads them back when every input\n"
         "matches: the same bits as without it.");
+  m.def("free_field", &free_field_file, py::arg("study"), py::arg("result"), py::arg("f_max_hz") = 250.0,
+        py::arg("impulse_s") = 2.0, py::arg("threads") = 0, py::arg("cache") = false, py::arg("cache_dir") = py::none(),
+        "The same from a ground-force file instead of a run: `result` a path to the ground_forces.csv\n"
+        "or ground_forces.npz of `railvib simulate` (time_s, sleeper_<index>; N, positive downward),\n"
+        "read as `railvib freefield --forces` reads it.");
+  m.def("read_series", &read_series, py::arg("file"),
+        "A time series file of the railvib commands (ground_forces, contact_forces, ground_velocity,\n"
+        "...), CSV or .npz by its extension: a dict column name -> float64 array (n_t,), in the\n"
+        "file's column order, names with their units (time_s, sleeper_3, receiver_9m). The .npz\n"
+        "holds the CSV's doubles bit for bit; numpy.load reads it as well (docs/outputs.md).");
 }
 
 }  // namespace railvib::python

@@ -170,7 +170,7 @@ CsvTable read_npz(const std::filesystem::path& file) {
   if (!std::filesystem::is_regular_file(file)) fail(file, "", "cannot open this file (no such file)");
   int code = 0;
   std::unique_ptr<zip_t, decltype(&zip_discard)> za(zip_open(file.c_str(), ZIP_RDONLY | ZIP_CHECKCONS, &code), &zip_discard);
-  if (!za) fail(file, "", "not a readable .npz (zip) file: " + zip_message(code));
+  if (!za) fail(file, "", "not a readable .npz (zip) file (truncated, or not an .npz): " + zip_message(code));
   CsvTable t;
   t.file = file;
   const zip_int64_t count = zip_get_num_entries(za.get(), 0);

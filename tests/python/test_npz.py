@@ -1,0 +1,57 @@
+# SPDX-License-Identifier: BSD-3-Clause
+"""`--format npz` (docs/outputs.md): numpy.load, a reader railvib did not
+write, reads the CLI's .npz as one 1-D '<f8' array per CSV column, named as
+the column, holding the CSV's doubles bit for bit; railvib.read_series and
+railvib.free_field take the .npz as they take the CSV."""
+import numpy as np
+import pytest
+
+import railvib
+from conftest import EXAMPLES, read_csv, same_bits
+
+STUDY = EXAMPLES / "thalys-mevergnies" / "A.toml"
+# 0.3 s of a short run: a few hundred samples, every sleeper loaded by the leading bogie.
+SETTINGS = ["--set", "simulation.duration=0.3", "--set", "simulation.dt=1e-3", "--no-plot"]
+
+
+@pytest.fixture(scope="module")
+def runs(cli, tmp_path_factory):
+    out = tmp_path_factory.mktemp("npz")
+    cli("simulate", STUDY, "-o", out / "csv", *SETTINGS)
+    cli("simulate", STUDY, "-o", out / "npz", "--format", "npz", *SETTINGS)
+    return out
+
+
+@pytest.mark.parametrize("stem", ["ground_forces", "contact_forces"])
+def test_numpy_reads_the_npz_as_the_csv(runs, stem):
+    header, table = read_csv(runs / "csv" / f"{stem}.csv")
+    with np.load(runs / "npz" / f"{stem}.npz") as z:
+        assert z.files == header  # one array per column, in the CSV's order, units in the names
+        for i, name in enumerate(header):
+            a = z[name]
+            assert a.dtype == np.dtype("<f8") and a.shape == (table.shape[0],)
+            assert same_bits(a, table[:, i]), name
+
+
+def test_read_series_takes_either_format(runs):
+    csv = railvib.read_series(runs / "csv" / "ground_forces.csv")
+    npz = railvib.read_series(str(runs / "npz" / "ground_forces.npz"))
+    assert list(csv) == list(npz) and list(csv)[:2] == ["time_s", "sleeper_0"]
+    for name in csv:
+        assert same_bits(csv[name], npz[name]), name
+
+
+def test_free_field_from_a_file_equals_the_run(runs):
+    study = railvib.Study.load(STUDY, ["simulation.duration=0.3", "simulation.dt=1e-3", "soil.receivers=[9.0, 18.0]"])
+    from_run = railvib.free_field(study, railvib.simulate(study), f_max_hz=40, impulse_s=0.5, threads=1)
+    for f in (runs / "csv" / "ground_forces.csv", runs / "npz" / "ground_forces.npz"):
+        from_file = railvib.free_field(study, f, f_max_hz=40, impulse_s=0.5, threads=1)
+        assert same_bits(from_file.velocity_m_s, from_run.velocity_m_s), f.name
+
+
+def test_a_truncated_npz_is_an_input_error_naming_the_file(runs, tmp_path):
+    data = (runs / "npz" / "ground_forces.npz").read_bytes()
+    cut = tmp_path / "cut.npz"
+    cut.write_bytes(data[: len(data) // 3])
+    with pytest.raises(railvib.InputError, match="cut.npz"):
+        railvib.read_series(cut)
