@@ -26,7 +26,7 @@ void add_format_option(po::options_description& options, io::SeriesFormat& forma
     const auto f = io::parse_series_format(v);
     if (!f) throw po::error("--format: unknown format '" + v + "' (expected csv or npz)");
     format = *f;
-  }), "file format of the time series: csv (text, the default) or npz (NumPy's zip of float64 arrays, deflated; "
+  }), "file format of the time series: csv (text, the default) or npz (NumPy's zip of float64 arrays, as numpy.savez; "
       "numpy.load reads it; docs/outputs.md)");
 }
 

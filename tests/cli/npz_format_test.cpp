@@ -113,7 +113,7 @@ TEST_CASE("simulate, freefield and analyze give the same numbers from npz as fro
     INFO(file);
     CHECK(slurp(p / "csv" / file) == slurp(p / "npz" / file));
   }
-  // An npz is smaller than its CSV (doubles as 8 bytes, deflated, against ~19 characters of text).
+  // An npz is smaller than its CSV (a double in 8 bytes against about 18 characters of text).
   CHECK(fs::file_size(p / "npz/sim/ground_forces.npz") < fs::file_size(p / "csv/sim/ground_forces.csv") / 2);
 }
 

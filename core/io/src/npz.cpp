@@ -153,7 +153,9 @@ void write_npz(const std::filesystem::path& file, const std::vector<std::string>
       fail(file, names[i], "cannot add this array: " + why);
     }
     const auto u = static_cast<zip_uint64_t>(index);
-    if (zip_set_file_compression(za, u, ZIP_CM_DEFLATE, 0) != 0 || zip_file_set_mtime(za, u, mtime, 0) != 0) {
+    // Stored, as numpy.savez: deflate saves 11 % on ground forces (noisy last
+    // bits) for about 1 s per 5 MB, as long as the run itself (docs/outputs.md).
+    if (zip_set_file_compression(za, u, ZIP_CM_STORE, 0) != 0 || zip_file_set_mtime(za, u, mtime, 0) != 0) {
       const std::string why = zip_strerror(za);
       zip_discard(za);
       fail(file, names[i], why);

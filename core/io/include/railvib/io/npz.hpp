@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // NumPy .npz files (numpy.lib.format, format version 1.0): a zip archive
-// (written and read through libzip, deflate) holding one `<name>.npy` per
+// (written and read through libzip; stored, as numpy.savez, and read
+// stored or deflated, as numpy.savez_compressed) holding one `<name>.npy` per
 // array, each a 1-D little-endian float64 ('<f8') array, in the order given,
 // so that `numpy.load(file)[name]` returns the very doubles written. This is
 // railvib's binary form of a CSV table (io/run_output.hpp): one array per
