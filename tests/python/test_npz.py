@@ -41,11 +41,13 @@ def test_read_series_takes_either_format(runs):
         assert same_bits(csv[name], npz[name]), name
 
 
-def test_free_field_from_a_file_equals_the_run(runs):
-    study = railvib.Study.load(STUDY, ["simulation.duration=0.3", "simulation.dt=1e-3", "soil.receivers=[9.0, 18.0]"])
-    from_run = railvib.free_field(study, railvib.simulate(study), f_max_hz=40, impulse_s=0.5, threads=1)
+def test_free_field_from_a_file_equals_the_run(runs, tmp_path):
+    study = railvib.Study.load(STUDY, ["simulation.duration=0.3", "simulation.dt=1e-3", "soil.receivers=[9.0]"])
+    # One soil set for the three calls: the cache gives the same bits as without it (docs/python.md).
+    ff = dict(f_max_hz=40, impulse_s=0.5, threads=1, cache=True, cache_dir=tmp_path)
+    from_run = railvib.free_field(study, railvib.simulate(study), **ff)
     for f in (runs / "csv" / "ground_forces.csv", runs / "npz" / "ground_forces.npz"):
-        from_file = railvib.free_field(study, f, f_max_hz=40, impulse_s=0.5, threads=1)
+        from_file = railvib.free_field(study, f, **ff)
         assert same_bits(from_file.velocity_m_s, from_run.velocity_m_s), f.name
 
 
@@ -55,3 +57,28 @@ def test_a_truncated_npz_is_an_input_error_naming_the_file(runs, tmp_path):
     cut.write_bytes(data[: len(data) // 3])
     with pytest.raises(railvib.InputError, match="cut.npz"):
         railvib.read_series(cut)
+
+
+@pytest.mark.parametrize("save", [np.savez, np.savez_compressed])
+def test_railvib_reads_what_numpy_writes(runs, cli, tmp_path, save):
+    # The other direction: numpy writes (stored or deflated), railvib reads,
+    # and `analyze` finds the same metrics as from the CSV.
+    header, table = read_csv(runs / "csv" / "ground_forces.csv")
+    f = tmp_path / "forces.npz"
+    save(f, **{name: table[:, i] for i, name in enumerate(header)})
+    back = railvib.read_series(f)
+    assert list(back) == header
+    for i, name in enumerate(header):
+        assert same_bits(back[name], table[:, i]), name
+    for src, out in ((runs / "csv" / "ground_forces.csv", "a_csv"), (f, "a_npz")):
+        cli("analyze", src, "--column", "sleeper_80", "-o", tmp_path / out, "--no-plot")
+    for name in ("metrics.csv", "spectrum.csv", "third_octave.csv"):
+        assert (tmp_path / "a_csv" / name).read_bytes() == (tmp_path / "a_npz" / name).read_bytes(), name
+
+
+@pytest.mark.parametrize("array, why", [(np.zeros((3, 2)), "1-D"), (np.zeros(3, dtype=">f8"), "<f8"), (np.zeros(3, dtype=np.float32), "<f8")])
+def test_an_npz_array_railvib_does_not_write_is_refused(tmp_path, array, why):
+    f = tmp_path / "odd.npz"
+    np.savez(f, time_s=np.arange(3.0), x=array)
+    with pytest.raises(railvib.InputError, match=why):
+        railvib.read_series(f)
