@@ -88,6 +88,35 @@ TEST_CASE("A truncated, corrupt or foreign npz is refused naming the file", "[fa
   CHECK_THROWS_WITH(io::read_table(tmp.path / "missing.npz"), Contains("missing.npz"));
 }
 
+TEST_CASE("Every one-byte corruption and every truncation of an npz is read or refused naming the file", "[slow][io][npz]") {
+  ScratchDir tmp("npz-sweep");
+  io::write_table(tmp.path / "small.npz", {"time_s", "x"}, {{0.0, 0.5, 1.0}, {1.0, -2.0, 3.0}});
+  const std::string bytes = slurp(tmp.path / "small.npz");
+  const fs::path f = tmp.path / "bad.npz";
+  std::size_t refused = 0, read = 0;
+  auto attempt = [&](const std::string& b) {
+    std::ofstream(f, std::ios::binary | std::ios::trunc) << b;
+    try {
+      const auto t = io::read_table(f);
+      ++read;
+      // A read that succeeds gives whole columns of one length (e.g. a flip in a zip field libzip ignores).
+      for (const auto& c : t.columns) CHECK(c.size() == t.columns.front().size());
+    } catch (const InputError& e) {
+      ++refused;
+      if (std::string(e.what()).find("bad.npz") == std::string::npos) FAIL("message without the file: " << e.what());
+    }
+  };
+  for (std::size_t cut = 0; cut < bytes.size(); ++cut) attempt(bytes.substr(0, cut));
+  for (std::size_t i = 0; i < bytes.size(); ++i) {
+    std::string b = bytes;
+    b[i] = static_cast<char>(b[i] ^ 0x5a);
+    attempt(b);
+  }
+  // Every truncation is refused; most flips are (the CRC covers each .npy, header and data).
+  CHECK(refused >= bytes.size());
+  CHECK(read + refused == 2 * bytes.size());
+}
+
 TEST_CASE("simulate, freefield and analyze give the same numbers from npz as from CSV", "[slow][cli][npz]") {
   ScratchDir s("npz-chain");
   const std::string study = "'" + example_study("thalys-mevergnies/A.toml") + "'";

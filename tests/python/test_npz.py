@@ -82,3 +82,28 @@ def test_an_npz_array_railvib_does_not_write_is_refused(tmp_path, array, why):
     np.savez(f, time_s=np.arange(3.0), x=array)
     with pytest.raises(railvib.InputError, match=why):
         railvib.read_series(f)
+
+
+def _npy(header, data=b"", magic=b"\x93NUMPY", version=b"\x01\x00"):
+    h = header.encode("latin1")
+    return magic + version + len(h).to_bytes(2, "little") + h + data
+
+
+@pytest.mark.parametrize("member, why", [
+    (_npy("{'descr': '<f8', 'fortran_order': False, 'shape': (3,), }\n", b"\0" * 16), "truncated"),
+    (_npy("{'descr': '<f8', 'fortran_order': False, 'shape': (2,), }\n", b"\0" * 24), "data bytes"),
+    (_npy("{'descr': '<f8', 'fortran_order': False, }\n", b"\0" * 8), "shape"),
+    (_npy("{'fortran_order': False, 'shape': (1,), }\n", b"\0" * 8), "dtype"),
+    (_npy("{'descr': '<f8', 'fortran_order': False, 'shape': (1,), }\n", b"\0" * 8, magic=b"NOTNPY"), "magic"),
+    (_npy("{'descr': '<f8', 'fortran_order': False, 'shape': (1,), }\n", b"\0" * 8, version=b"\x09\x00"), "version"),
+    (b"\x93NUMPY\x01\x00\xff\xff{", "truncated"),
+])
+def test_a_malformed_npy_member_is_refused_naming_the_file(tmp_path, member, why):
+    import zipfile
+
+    f = tmp_path / "hand.npz"
+    with zipfile.ZipFile(f, "w") as z:
+        z.writestr("x.npy", member)
+    with pytest.raises(railvib.InputError, match=why) as e:
+        railvib.read_series(f)
+    assert "hand.npz" in str(e.value)
