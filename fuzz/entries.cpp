@@ -41,13 +41,24 @@ void expect_names_file(const InputError& e, const std::string& file, bool overri
 }
 
 // The CSV readers take a path: one file per process, rewritten per input.
-const std::filesystem::path& csv_file() {
-  static const std::filesystem::path file = [] {
-    auto dir = std::filesystem::temp_directory_path() / ("railvib-fuzz-" + std::to_string(::getpid()));
-    std::filesystem::create_directories(dir);
-    return dir / "input.csv";
+const std::filesystem::path& fuzz_dir() {
+  static const std::filesystem::path dir = [] {
+    auto d = std::filesystem::temp_directory_path() / ("railvib-fuzz-" + std::to_string(::getpid()));
+    std::filesystem::create_directories(d);
+    return d;
   }();
+  return dir;
+}
+
+const std::filesystem::path& csv_file() {
+  static const std::filesystem::path file = fuzz_dir() / "input.csv";
   return file;
+}
+
+void write_input(const std::filesystem::path& file, std::string_view bytes) {
+  std::ofstream out(file, std::ios::binary | std::ios::trunc);
+  out << bytes;
+  if (!out) std::abort();  // the harness, not the reader, failed
 }
 
 // The value columns `railvib analyze --columns` would name: every header cell
@@ -139,17 +150,27 @@ int csv_entry(const std::uint8_t* data, std::size_t size) {
   const auto reader = static_cast<CsvReader>(data[0] % 3);
   const std::string text(reinterpret_cast<const char*>(data + 1), size - 1);
   const auto& file = csv_file();
-  {
-    std::ofstream out(file, std::ios::binary | std::ios::trunc);
-    out << text;
-    if (!out) std::abort();  // the harness, not the reader, failed
-  }
+  write_input(file, text);
   try {
     switch (reader) {
       case CsvReader::analyze: (void)analysis::read_time_series(file, header_columns(text)); break;
       case CsvReader::ground_forces: (void)io::read_ground_forces(file); break;
       case CsvReader::profile: (void)irregularity::measured_profile(file); break;
     }
+  } catch (const InputError& e) {
+    expect_names_file(e, file.string());
+  }
+  return 0;
+}
+
+int npz_entry(const std::uint8_t* data, std::size_t size) {
+  static const std::filesystem::path file = fuzz_dir() / "input.npz";
+  write_input(file, std::string_view(reinterpret_cast<const char*>(data), size));
+  try {
+    const io::CsvTable t = io::read_table(file);
+    // What is read is a table: columns of one length.
+    for (const auto& c : t.columns)
+      if (c.size() != t.columns.front().size()) std::abort();
   } catch (const InputError& e) {
     expect_names_file(e, file.string());
   }

@@ -27,6 +27,11 @@ int composition_entry(const std::uint8_t* data, std::size_t size);
 /// rest of the bytes is the file.
 int csv_entry(const std::uint8_t* data, std::size_t size);
 
+/// An .npz (`--format npz`) through io::read_table, the reader behind
+/// `analyze FILE.npz`, `freefield --forces FILE.npz` and railvib.read_series:
+/// libzip's side (the archive, inflate, the CRC) and railvib's .npy parser.
+int npz_entry(const std::uint8_t* data, std::size_t size);
+
 /// A campaign file (`railvib study FILE [--set key=value]...`) through
 /// campaign::read_plan: the file, its [[configuration]] tables, [sweep] and
 /// the override parser behind --set. Leading lines `--set key=value` are the

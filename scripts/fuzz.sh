@@ -2,7 +2,7 @@
 # SPDX-License-Identifier: BSD-3-Clause
 # Builds the libFuzzer targets of the readers in build-fuzz/ (clang-16, ASan +
 # UBSan) and runs one (docs/fuzzing.md):
-#   scripts/fuzz.sh TARGET [SECONDS]     TARGET: study, composition, csv or campaign; default 600 s
+#   scripts/fuzz.sh TARGET [SECONDS]     TARGET: study, composition, csv, campaign or npz; default 600 s
 # One job, one worker, nice 10 (the machine is shared). The corpus grows in
 # build-fuzz/corpus/TARGET (seeded by fuzz/make-corpus.sh); a crashing input
 # lands in build-fuzz/findings/TARGET/ — keep it under fuzz/regressions/TARGET/
@@ -10,9 +10,9 @@
 # to build-fuzz/logs/TARGET-<date>.log.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
-target=${1:?usage: scripts/fuzz.sh study|composition|csv|campaign [SECONDS]}
+target=${1:?usage: scripts/fuzz.sh study|composition|csv|campaign|npz [SECONDS]}
 seconds=${2:-600}
-case "$target" in study|composition|csv|campaign) ;; *) echo "unknown target '$target' (study, composition, csv, campaign)" >&2; exit 2 ;; esac
+case "$target" in study|composition|csv|campaign|npz) ;; *) echo "unknown target '$target' (study, composition, csv, campaign, npz)" >&2; exit 2 ;; esac
 build=${RAILVIB_FUZZ_BUILD_DIR:-$root/build-fuzz}
 cxx=${CXX_FUZZ:-clang++-16}
 launcher=()

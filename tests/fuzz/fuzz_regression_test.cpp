@@ -45,7 +45,7 @@ std::vector<fs::path> files_in(const fs::path& dir) {
 std::vector<fs::path> inputs(const std::string& target) {
   const fs::path root = RAILVIB_SOURCE_DIR;
   std::vector<fs::path> all;
-  if (target != "csv") {
+  if (target != "csv" && target != "npz") {
     for (const auto& dir : fs::directory_iterator(root / "examples")) {
       for (const auto& f : files_in(dir.path())) {
         if (f.extension() != ".toml") continue;
@@ -87,6 +87,10 @@ TEST_CASE("fuzz_csv inputs: accepted, or refused with an InputError naming the f
 
 TEST_CASE("fuzz_campaign inputs: accepted, or refused with an InputError naming the file or the --set option", "[fast][fuzz]") {
   replay("campaign", railvib::fuzz::campaign_entry);
+}
+
+TEST_CASE("fuzz_npz inputs: read as a table, or refused with an InputError naming the file", "[fast][fuzz]") {
+  replay("npz", railvib::fuzz::npz_entry);
 }
 
 TEST_CASE("A measured profile whose smallest spacing would resample it far finer than its rows is refused", "[fast][fuzz]") {
