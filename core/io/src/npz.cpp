@@ -175,6 +175,9 @@ CsvTable read_npz(const std::filesystem::path& file) {
   if (!za) fail(file, "", "not a readable .npz (zip) file (truncated, or not an .npz): " + zip_message(code));
   CsvTable t;
   t.file = file;
+  // Deflate shrinks at most ~1032:1: a member declaring more than that is a
+  // corrupt size field, refused before it is allocated.
+  const auto bound = static_cast<zip_uint64_t>(std::filesystem::file_size(file)) * 1100 + (1u << 20);
   const zip_int64_t count = zip_get_num_entries(za.get(), 0);
   for (zip_int64_t i = 0; i < count; ++i) {
     const auto u = static_cast<zip_uint64_t>(i);
@@ -184,6 +187,7 @@ CsvTable read_npz(const std::filesystem::path& file) {
       fail(file, "", "member " + std::to_string(i) + ": " + zip_strerror(za.get()));
     }
     std::string name = st.name;
+    if (st.size > bound) fail(file, name, "declares " + std::to_string(st.size) + " bytes, more than this file can hold (corrupt)");
     if (!name.ends_with(".npy")) fail(file, name, "not a .npy member (a railvib .npz holds one <name>.npy per column)");
     name.resize(name.size() - 4);
     std::unique_ptr<zip_file_t, decltype(&zip_fclose)> f(zip_fopen_index(za.get(), u, 0), &zip_fclose);
