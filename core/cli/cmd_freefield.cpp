@@ -48,7 +48,7 @@ int run_freefield(int argc, char** argv) {
     ("impulse-duration", po::value<double>(&ff.impulse_s)->default_value(2.0), "assumed soil impulse-response length [s] (padding, coarse grid)")
     ("abaqus", po::bool_switch(&abaqus), "also export the forces: ground_forces.csv (.npz with --format npz) and ground_forces_abaqus.inp")
     ("threads", po::value<int>(&ff.threads)->default_value(0), "worker threads (0: all cores)");
-  if (!parse(argc, argv, "railvib freefield STUDY (--forces FILE | --synthetic) [-o DIR] [--set key=value]...",
+  if (!parse(argc, argv, "railvib freefield STUDY (--forces FILE.csv|FILE.npz | --synthetic) [-o DIR] [--format csv|npz] [--set key=value]...",
              "Vertical ground velocity at the [soil] receivers (m from the track centre line,\n"
              "abreast of the central sleeper) from per-sleeper ground forces: FFT, soil transfer\n"
              "functions from every sleeper footprint ([track.sleeper] length, width), sum, inverse FFT.\n"

@@ -69,7 +69,7 @@ int run_moving_load(int argc, char** argv) {
   options.add_options()
     ("speeds-kmh", po::value<std::string>(&speeds_text), "LO:HI:N: one passage per speed, writes critical_speed.csv and critical_speed.png instead of the time series")
     ("threads", po::value<int>(&threads)->default_value(0), "worker threads over wavenumbers (0: all cores)");
-  if (!parse(argc, argv, "railvib moving-load STUDY [-o DIR] [--speeds-kmh LO:HI:N] [--set key=value]...",
+  if (!parse(argc, argv, "railvib moving-load STUDY [-o DIR] [--speeds-kmh LO:HI:N] [--format csv|npz] [--set key=value]...",
              "The infinite track (rail, pads, sleepers smeared, ballast) on the study's layered [soil]\n"
              "through a strip the sleeper length wide (or, without [soil], on a Winkler [foundation]),\n"
              "in the frequency-wavenumber domain, under the train's axle loads moving at constant speed\n"

@@ -40,7 +40,7 @@ int run_simulate(int argc, char** argv) {
   add_study_options(options, positional, args, "simulate-out");
   add_format_option(options, format);
   options.add_options()("no-plot", po::bool_switch()->notifier([&](bool v) { plot = !v; }), "skip the PNG plot (none with --format npz)");
-  if (!parse(argc, argv, "railvib simulate STUDY [-o DIR] [--set key=value]...",
+  if (!parse(argc, argv, "railvib simulate STUDY [-o DIR] [--format csv|npz] [--set key=value]...",
              "Coupled vehicle/track simulation: static equilibrium under gravity, then time\n"
              "integration with the [simulation] integrator plugin, the vehicle of [vehicle]\n"
              "riding at speed_kmh over the [track] on its [foundation] and the rail profile of\n"

@@ -130,7 +130,7 @@ int run_study(int argc, char** argv) {
     ("no-plot", po::bool_switch(&no_plot), "write the figure CSVs and scripts but do not run gnuplot")
     ("measured", po::value<std::filesystem::path>(&measured),
      "folder of measured records, receiver_<d>m.csv (time_s,velocity_m_s) per receiver: resampled, aligned and set beside the simulation in report.md");
-  if (!parse(argc, argv, "railvib study STUDY [-o DIR | --resume DIR] [--set key=value]... [--threads N] [--quiet]\n"
+  if (!parse(argc, argv, "railvib study STUDY [-o DIR | --resume DIR] [--set key=value]... [--threads N] [--format csv|npz] [--quiet]\n"
              "       mpirun -np N railvib study STUDY -o DIR ...   (docs/mpi.md)",
              "The paper's chain for every configuration of a campaign file (or one study file):\n"
              "receptance, simulation, free field at the receivers and analysis, on `seeds`\n"
