@@ -40,10 +40,8 @@ Dense assemble(const Foundation& f, const FoundationSite& s) {
   Triplets m, c, k;
   f.assemble(s, m, c, k);
   const int n = 2 * s.sleepers + 1;
-  Eigen::SparseMatrix<double> M(n, n), C(n, n), K(n, n);
-  M.setFromTriplets(m.begin(), m.end());
-  C.setFromTriplets(c.begin(), c.end());
-  K.setFromTriplets(k.begin(), k.end());
+  Eigen::SparseMatrix<double> M, C, K;
+  matrices_from_triplets(n, m, c, k, M, C, K);
   return {Eigen::MatrixXd(M), Eigen::MatrixXd(C), Eigen::MatrixXd(K)};
 }
 

@@ -170,13 +170,7 @@ void CoupledSystem::jacobians(double t, const Eigen::VectorXd& q, const Eigen::V
       }
     }
   }
-  const int n = size();
-  dr_dq.resize(n, n);
-  dr_dqd.resize(n, n);
-  dr_dqdd.resize(n, n);
-  dr_dq.setFromTriplets(k.begin(), k.end());
-  dr_dqd.setFromTriplets(c.begin(), c.end());
-  dr_dqdd.setFromTriplets(m.begin(), m.end());
+  matrices_from_triplets(size(), m, c, k, dr_dqdd, dr_dqd, dr_dq);
 }
 
 std::unique_ptr<StageSolver> CoupledSystem::make_stage_solver(const StageCoefficients& coefficients,
@@ -195,15 +189,9 @@ bool CoupledSystem::acceleration(double t, const Eigen::VectorXd& q, const Eigen
 }
 
 void CoupledSystem::ground_forces(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, std::vector<double>& out) const {
-  // TrackModel::ground_force on the track segment, read in place.
   out.resize(static_cast<std::size_t>(track_->sleepers()));
-  const bool foundation = track_->foundation().dofs_per_sleeper() > 0;
-  for (int s = 0; s < track_->sleepers(); ++s) {
-    const track::KelvinElement b = track_->ballast(s);
-    const int ds = nv_ + track_->sleeper_dof(s), df = foundation ? nv_ + track_->foundation_dof(s, 0) : -1;
-    const double dz = q[ds] - (df >= 0 ? q[df] : 0.0), dv = qd[ds] - (df >= 0 ? qd[df] : 0.0);
-    out[static_cast<std::size_t>(s)] = -(b.k_n_m * dz + b.c_ns_m * dv);
-  }
+  const auto q_track = q.segment(nv_, track_->dofs()), qd_track = qd.segment(nv_, track_->dofs());
+  for (int s = 0; s < track_->sleepers(); ++s) out[static_cast<std::size_t>(s)] = track_->ground_force(s, q_track, qd_track);
 }
 
 std::string CoupledSystem::dof_name(int i) const {

@@ -118,12 +118,7 @@ TrackModel::TrackModel(const TrackConfig& config, std::shared_ptr<const Foundati
   }
   foundation_->assemble(site_, m, c, kk);
 
-  M_.resize(n_dofs_, n_dofs_);
-  C_.resize(n_dofs_, n_dofs_);
-  K_.resize(n_dofs_, n_dofs_);
-  M_.setFromTriplets(m.begin(), m.end());
-  C_.setFromTriplets(c.begin(), c.end());
-  K_.setFromTriplets(kk.begin(), kk.end());
+  matrices_from_triplets(n_dofs_, m, c, kk, M_, C_, K_);
 }
 
 KelvinElement TrackModel::ballast(int s) const {
@@ -152,7 +147,8 @@ RailPoint TrackModel::locate(double x) const {
   return p;
 }
 
-double TrackModel::ground_force(int s, const Eigen::VectorXd& q, const Eigen::VectorXd& qd) const {
+double TrackModel::ground_force(int s, const Eigen::Ref<const Eigen::VectorXd>& q,
+                                const Eigen::Ref<const Eigen::VectorXd>& qd) const {
   const KelvinElement b = ballast(s);
   const int ds = sleeper_dof_[s];
   const int df = fdofs_ > 0 ? foundation_dof(s, 0) : -1;

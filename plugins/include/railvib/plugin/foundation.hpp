@@ -33,10 +33,9 @@
 #include <Eigen/SparseCore>
 
 #include <railvib/plugin/abi.hpp>
+#include <railvib/plugin/triplets.hpp>
 
 namespace railvib {
-
-using Triplets = std::vector<Eigen::Triplet<double>>;
 
 /// What the track tells its foundation. Positions are along +x, sleeper s
 /// at x = s·spacing_m.

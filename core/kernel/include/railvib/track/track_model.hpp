@@ -83,8 +83,10 @@ class TrackModel {
   [[nodiscard]] double support_scale(int s) const { return site_.support_scale[s]; }
 
   /// Ground force under sleeper s [N, positive downward] for displacements q
-  /// and velocities qd: −[k_b(z_s − z_f) + c_b(ż_s − ż_f)] (DESIGN §3).
-  [[nodiscard]] double ground_force(int s, const Eigen::VectorXd& q, const Eigen::VectorXd& qd) const;
+  /// and velocities qd: −[k_b(z_s − z_f) + c_b(ż_s − ż_f)] (DESIGN §3). q
+  /// and qd are the track's DOFs (a segment of a coupled state, read in place).
+  [[nodiscard]] double ground_force(int s, const Eigen::Ref<const Eigen::VectorXd>& q,
+                                    const Eigen::Ref<const Eigen::VectorXd>& qd) const;
 
  private:
   TrackConfig config_;
