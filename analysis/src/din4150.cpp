@@ -19,6 +19,19 @@ std::complex<double> kb_response_normalised(double x) {
   const double d = 1.0 / (1.0 + x * x);
   return {x * x * d, x * d};
 }
+
+// v zero-padded to the transform's length, transformed and multiplied by
+// H(k·r_per_bin)/M (FFTW's unscaled round trip folded into the same pass).
+std::span<std::complex<double>> kb_weighted_spectrum(RealFft& fft, std::span<const double> v, double r_per_bin) {
+  auto buf = fft.real_buffer();
+  std::copy(v.begin(), v.end(), buf.begin());
+  std::fill(buf.begin() + static_cast<std::ptrdiff_t>(v.size()), buf.end(), 0.0);
+  fft.forward();
+  auto X = fft.complex_buffer();
+  const double inv_m = 1.0 / static_cast<double>(fft.size());
+  for (std::size_t k = 0; k < X.size(); ++k) X[k] *= kb_response_normalised(static_cast<double>(k) * r_per_bin) * inv_m;
+  return X;
+}
 }  // namespace
 
 std::complex<double> kb_weighting_response(double f_hz) { return kb_response_normalised(f_hz / kKbCornerHz); }
@@ -35,18 +48,10 @@ std::vector<double> kb_weighted(std::span<const double> v_mm_s, double dt_s) {
   const std::size_t n = v_mm_s.size();
   const auto pad = std::max<std::size_t>(4096, static_cast<std::size_t>(std::ceil(2.0 / dt_s)));
   RealFft fft(next_fast_size(n + pad));
-  const std::size_t m = fft.size();
-  auto buf = fft.real_buffer();
-  std::copy(v_mm_s.begin(), v_mm_s.end(), buf.begin());
-  std::fill(buf.begin() + static_cast<std::ptrdiff_t>(n), buf.end(), 0.0);
-  fft.forward();
-  auto X = fft.complex_buffer();
-  const double df = 1.0 / (static_cast<double>(m) * dt_s);
-  // H(f_k)/M folds FFTW's unscaled round trip into the same pass.
-  const double inv_m = 1.0 / static_cast<double>(m);
-  const double r = df / kKbCornerHz;
-  for (std::size_t k = 0; k < X.size(); ++k) X[k] *= kb_response_normalised(static_cast<double>(k) * r) * inv_m;
+  const double df = 1.0 / (static_cast<double>(fft.size()) * dt_s);
+  kb_weighted_spectrum(fft, v_mm_s, df / kKbCornerHz);
   fft.inverse();
+  auto buf = fft.real_buffer();
   return {buf.begin(), buf.begin() + static_cast<std::ptrdiff_t>(n)};
 }
 
@@ -60,14 +65,7 @@ KbResult din4150_kb(std::span<const double> v_mm_s, double dt_s, const KbOptions
   // Padding: the weighting's memory (2 s) then the running mean's (40τ).
   RealFft fft(next_fast_size(n + detail::running_mean_padding(dt_s, options.tau_s, 2.0)));
   const std::size_t m = fft.size();
-  auto buf = fft.real_buffer();
-  std::copy(v_mm_s.begin(), v_mm_s.end(), buf.begin());
-  std::fill(buf.begin() + static_cast<std::ptrdiff_t>(n), buf.end(), 0.0);
-  fft.forward();
-  auto X = fft.complex_buffer();
-  const double r_df = 1.0 / (static_cast<double>(m) * dt_s * kKbCornerHz);
-  const double inv_m = 1.0 / static_cast<double>(m);
-  for (std::size_t k = 0; k < X.size(); ++k) X[k] *= kb_response_normalised(static_cast<double>(k) * r_df) * inv_m;
+  auto X = kb_weighted_spectrum(fft, v_mm_s, 1.0 / (static_cast<double>(m) * dt_s * kKbCornerHz));
   auto bl = detail::bandlimited_running_rms(X, m, n, dt_s, options.tau_s);
   KbResult r;
   r.kb = std::move(bl.signal);
