@@ -39,6 +39,17 @@ std::string read_name(const Table& t, std::map<std::string, std::string>& seen, 
   return name;
 }
 
+/// The keys a bogie type and a carbody share: where, name, mass, pitch inertia.
+template <class Body>
+Body read_rigid_body(const Table& t, std::map<std::string, std::string>& seen, const std::string& kind) {
+  Body b;
+  b.where = t.where();
+  b.name = read_name(t, seen, kind);
+  b.mass_kg = t.positive("mass");
+  b.pitch_inertia_kg_m2 = t.positive("pitch_inertia");
+  return b;
+}
+
 }  // namespace
 
 const KeySchema& composition_keys() {
@@ -68,11 +79,7 @@ Composition read_composition(const Table& t, double wheel_radius_m) {
   std::map<std::string, std::string> types_seen, names_seen;
   const auto type_tables = t.tables("bogie_types");
   for (const auto& tt : type_tables) {
-    BogieType b;
-    b.where = tt.where();
-    b.name = read_name(tt, types_seen, "bogie type");
-    b.mass_kg = tt.positive("mass");
-    b.pitch_inertia_kg_m2 = tt.positive("pitch_inertia");
+    auto b = read_rigid_body<BogieType>(tt, types_seen, "bogie type");
     b.wheelset_mass_kg = tt.positive("wheelset_mass");
     b.wheelset_offsets_m = tt.numbers("wheelsets");
     if (b.wheelset_offsets_m.size() < 2) tt.fail("wheelsets", "a bogie needs at least two wheelsets (positions from its centre, m)");
@@ -86,11 +93,7 @@ Composition read_composition(const Table& t, double wheel_radius_m) {
   }
   const auto carbody_tables = t.tables("carbodies");
   for (const auto& ct : carbody_tables) {
-    Carbody k;
-    k.where = ct.where();
-    k.name = read_name(ct, names_seen, "carbody");
-    k.mass_kg = ct.positive("mass");
-    k.pitch_inertia_kg_m2 = ct.positive("pitch_inertia");
+    auto k = read_rigid_body<Carbody>(ct, names_seen, "carbody");
     k.x_m = ct.number("x");
     ct.finish();
     c.carbodies.push_back(std::move(k));
