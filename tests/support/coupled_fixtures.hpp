@@ -7,6 +7,8 @@
 
 #include <railvib/vehicle/composition.hpp>
 
+#include "support/vehicle_toml.hpp"
+
 namespace railvib::testing {
 
 inline vehicle::Composition power_car() {
@@ -22,31 +24,10 @@ inline vehicle::Composition power_car() {
 /// [vehicle] with power_car() inline, model C, K_Hz = 1e11 N/m^1.5; the
 /// bogie centres at ±bogie_x_m (the paper: 7 m).
 inline std::string power_car_toml(const std::string& speed_kmh, double bogie_x_m = 7.0) {
-  return "[vehicle]\nmodel = \"C\"\nspeed_kmh = " + speed_kmh + "\nhertz_constant = 1.0e11\n" + R"([vehicle.composition]
-[[vehicle.composition.bogie_types]]
-name = "Y230A"
-mass = 3261
-pitch_inertia = 2870
-wheelset_mass = 2009
-wheelsets = [1.5, -1.5]
-primary = { k = 2.09e6, c = 40e3 }
-secondary = { k = 2.45e6, c = 40e3 }
-[[vehicle.composition.carbodies]]
-name = "car"
-mass = 26721
-pitch_inertia = 1.15e6
-x = 0.0
-[[vehicle.composition.bogies]]
-name = "front"
-type = "Y230A"
-x = )" + std::to_string(bogie_x_m) + R"(
-carbodies = ["car"]
-[[vehicle.composition.bogies]]
-name = "rear"
-type = "Y230A"
-x = -)" + std::to_string(bogie_x_m) + R"(
-carbodies = ["car"]
-)";
+  vehicle::Composition c = power_car();
+  c.bogies[0].x_m = bogie_x_m;
+  c.bogies[1].x_m = -bogie_x_m;
+  return "[vehicle]\nmodel = \"C\"\nspeed_kmh = " + speed_kmh + "\nhertz_constant = 1.0e11\n" + composition_toml(c);
 }
 
 }  // namespace railvib::testing

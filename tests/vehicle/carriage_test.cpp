@@ -15,46 +15,25 @@
 #include <railvib/study/study.hpp>
 #include <railvib/vehicle/rigid_track.hpp>
 
+#include "support/vehicle_toml.hpp"
+
 using namespace railvib::vehicle;
 
 namespace {
 
-const char* kCarriage = R"(format = 1
-[vehicle]
-model = "C"
-hertz_constant = 9e10
-[[vehicle.composition.bogie_types]]
-name = "front"
-mass = 3300
-pitch_inertia = 2900
-wheelset_mass = 2000
-wheelsets = [1.5, -1.5]
-primary = { k = 2.1e6, c = 40e3 }
-secondary = { k = 2.4e6, c = 35e3 }
-[[vehicle.composition.bogie_types]]
-name = "rear"
-mass = 4100
-pitch_inertia = 3600
-wheelset_mass = 2100
-wheelsets = [1.3, -1.3]
-primary = { k = 1.7e6, c = 30e3 }
-secondary = { k = 1.1e6, c = 25e3 }
-[[vehicle.composition.carbodies]]
-name = "car"
-mass = 28000
-pitch_inertia = 1.1e6
-x = 1.2
-[[vehicle.composition.bogies]]
-name = "F"
-type = "front"
-x = 9.0
-carbodies = ["car"]
-[[vehicle.composition.bogies]]
-name = "R"
-type = "rear"
-x = -8.0
-carbodies = ["car"]
-)";
+// Two bogie types, so that a mix-up of type and bogie shows.
+railvib::vehicle::Composition carriage() {
+  Composition c;
+  c.bogie_types.push_back({"front", 3300, 2900, 2000, {1.5, -1.5}, {2.1e6, 40e3}, {2.4e6, 35e3}, {}});
+  c.bogie_types.push_back({"rear", 4100, 3600, 2100, {1.3, -1.3}, {1.7e6, 30e3}, {1.1e6, 25e3}, {}});
+  c.carbodies.push_back({"car", 28000, 1.1e6, 1.2, {}});
+  c.bogies.push_back({"F", 0, 9.0, {0}, {}});
+  c.bogies.push_back({"R", 1, -8.0, {0}, {}});
+  return c;
+}
+
+const std::string kCarriage =
+    "format = 1\n[vehicle]\nmodel = \"C\"\nhertz_constant = 9e10\n" + railvib::testing::composition_toml(carriage());
 
 }  // namespace
 

@@ -10,46 +10,25 @@
 #include <stdexcept>
 #include <string>
 
+#include "support/vehicle_toml.hpp"
+
 namespace railvib::test {
 
-inline const std::string kTwoCarStudy = R"(format = 1
-[vehicle]
-model = "C"
-hertz_constant = 1.0e11
-[[vehicle.composition.bogie_types]]
-name = "T"
-mass = 3000
-pitch_inertia = 2500
-wheelset_mass = 2000
-wheelsets = [1.25, -1.25]
-primary = { k = 2e6, c = 30e3 }
-secondary = { k = 1e6, c = 20e3 }
-[[vehicle.composition.carbodies]]
-name = "car-1"
-mass = 30000
-pitch_inertia = 1.2e6
-x = 0
-[[vehicle.composition.carbodies]]
-name = "car-2"
-mass = 25000
-pitch_inertia = 0.9e6
-x = -18
-[[vehicle.composition.bogies]]
-name = "b1"
-type = "T"
-x = 8
-carbodies = ["car-1"]
-[[vehicle.composition.bogies]]
-name = "b2"
-type = "T"
-x = -9
-carbodies = ["car-1", "car-2"]
-[[vehicle.composition.bogies]]
-name = "b3"
-type = "T"
-x = -27
-carbodies = ["car-2"]
-)";
+/// Two carbodies on three bogies of one type, the middle bogie shared (Jacobs).
+inline vehicle::Composition two_car_composition() {
+  vehicle::Composition c;
+  c.bogie_types.push_back({"T", 3000, 2500, 2000, {1.25, -1.25}, {2e6, 30e3}, {1e6, 20e3}, {}});
+  c.carbodies.push_back({"car-1", 30000, 1.2e6, 0, {}});
+  c.carbodies.push_back({"car-2", 25000, 0.9e6, -18, {}});
+  c.bogies.push_back({"b1", 0, 8, {0}, {}});
+  c.bogies.push_back({"b2", 0, -9, {0, 1}, {}});
+  c.bogies.push_back({"b3", 0, -27, {1}, {}});
+  return c;
+}
+
+/// two_car_composition() as a study file (its first bogie type's mass on line 7).
+inline const std::string kTwoCarStudy =
+    "format = 1\n[vehicle]\nmodel = \"C\"\nhertz_constant = 1.0e11\n" + testing::composition_toml(two_car_composition());
 
 /// `text` with the first occurrence of `from` replaced by `to` (which must exist).
 inline std::string edit(std::string text, const std::string& from, const std::string& to) {
