@@ -14,13 +14,12 @@ int main() try {
   rv::track::TrackConfig track;  // the defaults are Table 3's track
   track.sleeper_length_m = 2.6;
   track.sleeper_width_m = 0.3;
-  rv::Parameters clm("foundation", {});
-  for (auto [key, value] : {std::pair{"mass", 460.0}, {"k", 40e6}, {"c", 426e3}, {"k_coupling", 63e6}, {"c_coupling", -73e3}})
-    clm.set(key, value);
+  const rv::foundations::ClmParameters clm{
+      .mass_kg = 460, .k_n_m = 40e6, .c_ns_m = 426e3, .k_coupling_n_m = 63e6, .c_coupling_ns_m = -73e3};
   const rv::PluginLoader plugins;  // the built-in plugins next to the installed library
 
   rv::coupled::Problem problem;
-  problem.track = std::make_shared<const rv::track::TrackModel>(track, plugins.make_foundation("clm", clm));
+  problem.track = std::make_shared<const rv::track::TrackModel>(track, plugins.make_foundation(clm));
   problem.vehicle = std::make_shared<const rv::vehicle::VehicleModel>(
       rv::vehicle::build_vehicle_model(rv::vehicle::thalys_composition(), rv::vehicle::ModelKind::C, {.speed_m_s = 300 / 3.6}));
   problem.hertz_constant_n_m1_5 = 1e11;
@@ -29,7 +28,7 @@ int main() try {
   const rv::irregularity::IrregularityConfig fra{.kind = rv::irregularity::IrregularityConfig::Kind::fra, .fra_class = 6};
   problem.profile = rv::irregularity::make_rail_profile(fra, passage.x_begin_m - 1, passage.x_end_m + 1);
 
-  const auto newmark = plugins.make_integrator("newmark", rv::Parameters("simulation.newmark", {}));
+  const auto newmark = plugins.make_integrator(rv::integrators::Newmark{});
   const rv::coupled::SimulationResult run = rv::coupled::simulate(problem, *newmark, options);
 
   const rv::propagation::Site site{{{2.7, 129e6, 0.3, 1600, 0.025}, {3.9, 227e6, 0.3, 2000, 0.025}, {0, 659e6, 0.3, 2000, 0.025}},

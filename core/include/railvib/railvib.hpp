@@ -13,6 +13,8 @@
 
 // Plugins: the host that loads foundations and integrators.
 #include <railvib/host/plugin_loader.hpp>
+#include <railvib/foundations/parameters.hpp>
+#include <railvib/integrators/parameters.hpp>
 
 // The track and its receptance.
 #include <railvib/track/receptance.hpp>

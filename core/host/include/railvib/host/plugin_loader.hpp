@@ -70,6 +70,22 @@ class PluginLoader {
   [[nodiscard]] std::shared_ptr<Integrator> make_integrator(const std::string& name,
                                                             const Parameters& parameters) const;
 
+  /// The same from the typed parameters of a built-in plugin
+  /// (railvib/foundations/parameters.hpp, railvib/integrators/parameters.hpp):
+  /// validate(), then the plugin Typed::plugin from Typed::parameters().
+  template <class Typed>
+    requires requires(const Typed& t) { Typed::plugin; t.parameters(); }
+  [[nodiscard]] std::shared_ptr<Foundation> make_foundation(const Typed& typed, const PluginContext& context = {}) const {
+    typed.validate();
+    return make_foundation(Typed::plugin, typed.parameters(), context);
+  }
+  template <class Typed>
+    requires requires(const Typed& t) { Typed::plugin; t.parameters(); }
+  [[nodiscard]] std::shared_ptr<Integrator> make_integrator(const Typed& typed) const {
+    typed.validate();
+    return make_integrator(Typed::plugin, typed.parameters());
+  }
+
   /// The built-in plugin folder next to the core library.
   [[nodiscard]] static std::filesystem::path builtin_dir();
 
