@@ -18,7 +18,7 @@
 #include <railvib/plugin/implicit_stage.hpp>
 #include <railvib/plugin/integrator.hpp>
 
-namespace railvib {
+namespace railvib::sdk {
 
 namespace {
 
@@ -155,4 +155,4 @@ void consistent_acceleration(DynamicSystem& system, IntegratorState& state, cons
   }
 }
 
-}  // namespace railvib
+}  // namespace railvib::sdk

@@ -34,7 +34,7 @@
 // (plugins are built with hidden visibility).
 #define RAILVIB_EXCEPTION_API __attribute__((visibility("default")))
 
-namespace railvib {
+namespace railvib::sdk {
 
 /// Where a value came from: a file with line and column (1-based), or a
 /// pseudo-source such as "--set track.sleepers" (line 0). Empty for values
@@ -101,9 +101,19 @@ class RAILVIB_EXCEPTION_API PluginError : public Error {
   std::abort();
 }
 
+}  // namespace railvib::sdk
+
+// The names before the SDK had one namespace (issue 22), for existing plugins and code.
+namespace railvib {
+using sdk::SourceLocation;
+using sdk::Error;
+using sdk::InputError;
+using sdk::NumericalError;
+using sdk::PluginError;
+using sdk::assertion_failed;
 }  // namespace railvib
 
 /// Internal invariant (a bug if false); active in every build type. Never for
 /// values a caller passes (throw InputError for those).
 #define RAILVIB_ASSERT(cond, msg) \
-  ((cond) ? static_cast<void>(0) : ::railvib::assertion_failed(#cond, __FILE__, __LINE__, msg))
+  ((cond) ? static_cast<void>(0) : ::railvib::sdk::assertion_failed(#cond, __FILE__, __LINE__, msg))

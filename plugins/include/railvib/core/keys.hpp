@@ -19,7 +19,7 @@
 #include <string>
 #include <vector>
 
-namespace railvib::keys {
+namespace railvib::sdk::keys {
 
 /// Optimal-string-alignment distance between a and b, ignoring letter case.
 [[nodiscard]] inline std::size_t distance(const std::string& a, const std::string& b) {
@@ -86,4 +86,9 @@ struct Candidate {
   return s + " (its keys: " + all + ")";
 }
 
-}  // namespace railvib::keys
+}  // namespace railvib::sdk::keys
+
+// The name before the SDK had one namespace (issue 22).
+namespace railvib {
+namespace keys = sdk::keys;
+}  // namespace railvib

@@ -19,7 +19,7 @@
 #include <railvib/core/error.hpp>
 #include <railvib/core/keys.hpp>
 
-namespace railvib {
+namespace railvib::sdk {
 
 class Parameters {
  public:
@@ -184,4 +184,11 @@ inline double require_non_negative(const Parameters& p, const std::string& key, 
   return v;
 }
 
+}  // namespace railvib::sdk
+
+// The names before the SDK had one namespace (issue 22), for existing plugins and code.
+namespace railvib {
+using sdk::Parameters;
+using sdk::require_positive;
+using sdk::require_non_negative;
 }  // namespace railvib

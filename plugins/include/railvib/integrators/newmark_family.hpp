@@ -31,7 +31,7 @@
 #include <railvib/integrators/step.hpp>
 #include <railvib/plugin/integrator.hpp>
 
-namespace railvib::integrators {
+namespace railvib::sdk {
 
 struct NewmarkParameters {
   double beta = 0.25;
@@ -137,4 +137,12 @@ class NewmarkPlugin final : public NewmarkFamily {
   bool is_explicit() const override { return false; }
 };
 
+}  // namespace railvib::sdk
+
+// The names before the SDK had one namespace (issue 22), for existing plugins and code.
+namespace railvib::integrators {
+using sdk::NewmarkParameters;
+using sdk::read_family_keys;
+using sdk::NewmarkFamily;
+using sdk::NewmarkPlugin;
 }  // namespace railvib::integrators

@@ -13,7 +13,7 @@
 #include <railvib/integrators/step.hpp>
 #include <railvib/plugin/integrator.hpp>
 
-namespace railvib::integrators {
+namespace railvib::sdk {
 
 using OdeState = std::vector<double>;
 
@@ -67,4 +67,13 @@ inline bool finite_state(const OdeState& x, double t, std::string& why, double d
   return true;
 }
 
+}  // namespace railvib::sdk
+
+// The names before the SDK had one namespace (issue 22), for existing plugins and code.
+namespace railvib::integrators {
+using sdk::OdeState;
+using sdk::OdeintSystem;
+using sdk::pack;
+using sdk::unpack;
+using sdk::finite_state;
 }  // namespace railvib::integrators

@@ -8,7 +8,7 @@
 #include <cmath>
 #include <string>
 
-namespace railvib::integrators {
+namespace railvib::sdk {
 
 /// Sets h to min(dt, t_end − t). With `snap_to_dt`, a remainder within
 /// round-off (1e-9·dt) of dt is taken as dt: an implicit scheme then keeps
@@ -24,4 +24,9 @@ namespace railvib::integrators {
   return true;
 }
 
+}  // namespace railvib::sdk
+
+// The names before the SDK had one namespace (issue 22), for existing plugins and code.
+namespace railvib::integrators {
+using sdk::next_step;
 }  // namespace railvib::integrators

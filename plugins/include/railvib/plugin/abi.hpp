@@ -25,15 +25,18 @@
 #include <railvib/core/parameters.hpp>
 #include <railvib/plugin/context.hpp>
 
-namespace railvib::plugin {
+namespace railvib::sdk {
 
 /// Bumped whenever a plugin interface (Foundation, Integrator, the
 /// descriptor, PluginContext, DynamicSystem, …) changes. 2: create() takes a
 /// PluginContext (the soil and footprint, typed) instead of reserved dotted
 /// parameters, and DynamicSystem gained make_stage_solver, force_scale and
 /// dof_name (implicit stages, docs/integrators.md). 3: the descriptor ends
-/// with the build signature (railvib_build_signature) the host compares.
-inline constexpr int kAbiVersion = 3;
+/// with the build signature (railvib_build_signature) the host compares. 4:
+/// the SDK's types are in one namespace, railvib::sdk (their former names
+/// are aliases), so their mangled names, and those of the exceptions a
+/// plugin throws, changed.
+inline constexpr int kAbiVersion = 4;
 
 enum class Kind : int { foundation = 1, integrator = 2 };
 
@@ -57,7 +60,7 @@ Type* make(const Parameters& parameters, const PluginContext* context) {
 }
 }  // namespace detail
 
-}  // namespace railvib::plugin
+}  // namespace railvib::sdk
 
 extern "C" {
 /// What a library was built with, as far as it decides whether C++ objects
@@ -79,7 +82,7 @@ struct railvib_build_signature {
 };
 }
 
-namespace railvib::plugin {
+namespace railvib::sdk {
 
 /// The signature of the translation unit that expands this (inline on
 /// purpose: each library evaluates the macros with its own compiler flags).
@@ -119,13 +122,22 @@ inline railvib_build_signature build_signature_here() {
   return s;
 }
 
+}  // namespace railvib::sdk
+
+// The names before the SDK had one namespace (issue 22), for existing plugins and code.
+namespace railvib::plugin {
+using sdk::kAbiVersion;
+using sdk::Kind;
+using sdk::kind_name;
+using sdk::build_signature_here;
+namespace detail = sdk::detail;
 }  // namespace railvib::plugin
 
 extern "C" {
 /// The descriptor a plugin exports (layout frozen for a given abi_version).
 struct railvib_plugin_descriptor {
-  int abi_version;        ///< railvib::plugin::kAbiVersion the plugin was built with
-  int kind;               ///< railvib::plugin::Kind
+  int abi_version;        ///< railvib::sdk::kAbiVersion the plugin was built with
+  int kind;               ///< railvib::sdk::Kind
   const char* name;       ///< the name studies use, e.g. "clm"
   const char* version;    ///< the plugin's own version, e.g. "1.0.0"
   const char* summary;    ///< one line for `railvib plugins`
@@ -133,7 +145,7 @@ struct railvib_plugin_descriptor {
   /// the host's context (never null). Returns a pointer to railvib::Foundation
   /// or railvib::Integrator (by `kind`), owned by the caller and released with
   /// `destroy`. May throw railvib::InputError.
-  void* (*create)(const railvib::Parameters* parameters, const railvib::PluginContext* context);
+  void* (*create)(const railvib::sdk::Parameters* parameters, const railvib::sdk::PluginContext* context);
   void (*destroy)(void* object);
   /// What the plugin was built with (ABI 3); the host refuses a library whose
   /// signature differs from its own where it matters, saying what differs.
@@ -148,11 +160,11 @@ using railvib_plugin_entry_fn = const railvib_plugin_descriptor* (*)();
 #define RAILVIB_DEFINE_PLUGIN_(KIND, BASE, NAME, VERSION, SUMMARY, TYPE)                                  \
   extern "C" __attribute__((visibility("default"))) const railvib_plugin_descriptor* railvib_plugin_entry() { \
     static const railvib_plugin_descriptor descriptor{                                                      \
-        ::railvib::plugin::kAbiVersion, static_cast<int>(KIND), NAME, VERSION, SUMMARY,                     \
-        [](const ::railvib::Parameters* p, const ::railvib::PluginContext* c) -> void* {                     \
-          return static_cast<BASE*>(::railvib::plugin::detail::make<TYPE>(*p, c));                          \
+        ::railvib::sdk::kAbiVersion, static_cast<int>(KIND), NAME, VERSION, SUMMARY,                     \
+        [](const ::railvib::sdk::Parameters* p, const ::railvib::sdk::PluginContext* c) -> void* {                     \
+          return static_cast<BASE*>(::railvib::sdk::detail::make<TYPE>(*p, c));                          \
         },                                                                                                  \
         [](void* object) { delete static_cast<BASE*>(object); },                                            \
-        ::railvib::plugin::build_signature_here()};                                                         \
+        ::railvib::sdk::build_signature_here()};                                                         \
     return &descriptor;                                                                                     \
   }

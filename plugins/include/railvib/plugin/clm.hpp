@@ -22,7 +22,7 @@
 
 #include <railvib/plugin/foundation.hpp>
 
-namespace railvib::plugin {
+namespace railvib::sdk {
 
 /// Per sleeper (both rails), SI units.
 struct ClmParameters {
@@ -92,4 +92,11 @@ class ClmFoundation : public Foundation {
   ClmParameters p_;
 };
 
+}  // namespace railvib::sdk
+
+// The names before the SDK had one namespace (issue 22), for existing plugins and code.
+namespace railvib::plugin {
+using sdk::ClmParameters;
+using sdk::clm_coupling_problem;
+using sdk::ClmFoundation;
 }  // namespace railvib::plugin

@@ -10,15 +10,20 @@
 
 #include <railvib/plugin/soil_layer.hpp>
 
-namespace railvib {
+namespace railvib::sdk {
 
 struct PluginContext {
   /// The soil under the track, top to bottom, the half-space last.
-  std::vector<soil::Layer> soil_layers;
+  std::vector<SoilLayer> soil_layers;
   int sleepers = 0;
   double sleeper_spacing_m = 0;
   double sleeper_length_m = 0;  ///< footprint across the track
   double sleeper_width_m = 0;   ///< footprint along the track
 };
 
+}  // namespace railvib::sdk
+
+// The names before the SDK had one namespace (issue 22), for existing plugins and code.
+namespace railvib {
+using sdk::PluginContext;
 }  // namespace railvib

@@ -24,7 +24,7 @@
 
 #include <railvib/plugin/implicit_stage.hpp>
 
-namespace railvib {
+namespace railvib::sdk {
 
 using SparseMatrix = Eigen::SparseMatrix<double>;
 
@@ -74,4 +74,10 @@ class DynamicSystem {
   [[nodiscard]] virtual std::string dof_name(int i) const { return "DOF " + std::to_string(i); }
 };
 
+}  // namespace railvib::sdk
+
+// The names before the SDK had one namespace (issue 22), for existing plugins and code.
+namespace railvib {
+using sdk::SparseMatrix;
+using sdk::DynamicSystem;
 }  // namespace railvib

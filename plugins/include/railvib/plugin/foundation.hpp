@@ -35,7 +35,7 @@
 #include <railvib/plugin/abi.hpp>
 #include <railvib/plugin/triplets.hpp>
 
-namespace railvib {
+namespace railvib::sdk {
 
 /// What the track tells its foundation. Positions are along +x, sleeper s
 /// at x = s·spacing_m.
@@ -81,10 +81,16 @@ class Foundation {
   }
 };
 
+}  // namespace railvib::sdk
+
+// The names before the SDK had one namespace (issue 22), for existing plugins and code.
+namespace railvib {
+using sdk::FoundationSite;
+using sdk::Foundation;
 }  // namespace railvib
 
 /// Defines the plugin entry for a Foundation subclass TYPE constructible from
 /// `const railvib::Parameters&`, or from `(const railvib::Parameters&, const
 /// railvib::PluginContext&)`.
 #define RAILVIB_FOUNDATION_PLUGIN(NAME, VERSION, SUMMARY, TYPE) \
-  RAILVIB_DEFINE_PLUGIN_(::railvib::plugin::Kind::foundation, ::railvib::Foundation, NAME, VERSION, SUMMARY, TYPE)
+  RAILVIB_DEFINE_PLUGIN_(::railvib::sdk::Kind::foundation, ::railvib::sdk::Foundation, NAME, VERSION, SUMMARY, TYPE)

@@ -35,7 +35,7 @@
 
 #include <railvib/core/parameters.hpp>
 
-namespace railvib {
+namespace railvib::sdk {
 
 class DynamicSystem;
 
@@ -109,4 +109,15 @@ void consistent_acceleration(DynamicSystem& system, IntegratorState& state, cons
   return o;
 }
 
+}  // namespace railvib::sdk
+
+// The names before the SDK had one namespace (issue 22), for existing plugins and code.
+namespace railvib {
+using sdk::StageCoefficients;
+using sdk::NewtonOptions;
+using sdk::ImplicitStage;
+using sdk::StageSolver;
+using sdk::make_newton_stage_solver;
+using sdk::consistent_acceleration;
+using sdk::read_newton_options;
 }  // namespace railvib

@@ -16,7 +16,7 @@
 #include <railvib/plugin/abi.hpp>
 #include <railvib/plugin/dynamic_system.hpp>
 
-namespace railvib {
+namespace railvib::sdk {
 
 struct IntegratorState {
   double t = 0;          ///< s
@@ -43,9 +43,15 @@ class Integrator {
   [[nodiscard]] virtual bool is_explicit() const = 0;
 };
 
+}  // namespace railvib::sdk
+
+// The names before the SDK had one namespace (issue 22), for existing plugins and code.
+namespace railvib {
+using sdk::IntegratorState;
+using sdk::Integrator;
 }  // namespace railvib
 
 /// Defines the plugin entry for an Integrator subclass TYPE constructible from
 /// `const railvib::Parameters&`.
 #define RAILVIB_INTEGRATOR_PLUGIN(NAME, VERSION, SUMMARY, TYPE) \
-  RAILVIB_DEFINE_PLUGIN_(::railvib::plugin::Kind::integrator, ::railvib::Integrator, NAME, VERSION, SUMMARY, TYPE)
+  RAILVIB_DEFINE_PLUGIN_(::railvib::sdk::Kind::integrator, ::railvib::sdk::Integrator, NAME, VERSION, SUMMARY, TYPE)

@@ -8,9 +8,9 @@
 // module checks and uses it (railvib/soil/layer.hpp).
 #include <cmath>
 
-namespace railvib::soil {
+namespace railvib::sdk {
 
-struct Layer {
+struct SoilLayer {
   double thickness_m = 0;
   double E_pa = 0;
   double nu = 0;
@@ -24,4 +24,9 @@ struct Layer {
   }
 };
 
+}  // namespace railvib::sdk
+
+// The name before the SDK had one namespace (issue 22): the soil library's.
+namespace railvib::soil {
+using Layer = sdk::SoilLayer;
 }  // namespace railvib::soil

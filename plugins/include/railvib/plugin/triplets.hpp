@@ -6,7 +6,7 @@
 
 #include <Eigen/SparseCore>
 
-namespace railvib {
+namespace railvib::sdk {
 
 using Triplets = std::vector<Eigen::Triplet<double>>;
 
@@ -20,4 +20,10 @@ inline void matrices_from_triplets(int n, const Triplets& m, const Triplets& c, 
   }
 }
 
+}  // namespace railvib::sdk
+
+// The names before the SDK had one namespace (issue 22), for existing plugins and code.
+namespace railvib {
+using sdk::Triplets;
+using sdk::matrices_from_triplets;
 }  // namespace railvib
