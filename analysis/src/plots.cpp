@@ -26,8 +26,7 @@ std::string short_num(double v, int digits = 3) {
 
 std::string head(const std::string& png, const std::string& title, int width = 1000, int height = 600) {
   std::ostringstream s;
-  s << "set terminal pngcairo size " << width << "," << height << " noenhanced font ',11'\n"
-    << "set output " << gnuplot_quote(png) << "\n"
+  s << io::png_terminal(width, height, 11) << "set output " << gnuplot_quote(png) << "\n"
     << "set datafile separator ','\n"
     << "set title " << gnuplot_quote(title) << "\n"
     << "set grid\nset key top right box opaque\n";
@@ -161,7 +160,7 @@ std::string comparison_script(const std::string& csv, const std::string& png, co
   std::ostringstream s;
   const std::size_t k = names.size();
   s << "# Configuration comparison: series (top) and relative difference to the base (bottom).\n"
-    << "set terminal pngcairo size 1000,800 noenhanced font ',11'\nset output " << gnuplot_quote(png) << "\n"
+    << io::png_terminal(1000, 800, 11) << "set output " << gnuplot_quote(png) << "\n"
     << "set datafile separator ','\nset grid\nset key top right box opaque\n"
     << "set multiplot layout 2,1 title " << gnuplot_quote(title) << "\n"
     << "set ylabel " << gnuplot_quote("value [" + unit + "]") << "\nplot ";
@@ -204,7 +203,7 @@ std::string measured_script(const std::string& series_csv, const std::string& ba
   std::ostringstream s;
   s << "# A measured record (resampled onto the simulation's grid and aligned) beside the simulation:\n"
     << "# time series (top), one-third-octave band levels and their difference (bottom).\n"
-    << "set terminal pngcairo size 1000,800 noenhanced font ',11'\nset output " << gnuplot_quote(png) << "\n"
+    << io::png_terminal(1000, 800, 11) << "set output " << gnuplot_quote(png) << "\n"
     << "set datafile separator ','\nset grid\nset key top right box opaque\n"
     << "set multiplot layout 2,1 title " << gnuplot_quote(title) << "\n"
     << "set xlabel 'time [s]'\nset ylabel " << gnuplot_quote("velocity [" + unit + "]") << "\n"

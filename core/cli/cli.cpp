@@ -41,14 +41,9 @@ bool parse(int argc, char** argv, const std::string& usage, const std::string& d
 }
 
 void plot(io::OutputDir& out, const std::string& command, const std::string& name, const std::string& script) {
-  const auto gp_file = out.file(name + ".gp");
-  {
-    std::ofstream gp(gp_file);
-    gp << script;
-    if (!gp) throw InputError({gp_file.string(), 0, 0}, "", "cannot write this file");
-  }
+  (void)out.file(name + ".gp");
   std::string why;
-  if (!io::run_gnuplot(gp_file, out.staging(), why)) {
+  if (!io::plot_figure(out.staging(), name, script, why)) {
     std::cerr << "railvib " << command << ": warning: " << name << ".png not made: " << why << "\n";
   } else {
     (void)out.file(name + ".png");

@@ -20,8 +20,8 @@ namespace {
 std::string plot_script(const std::string& title) {
   std::ostringstream gp;
   gp << "# Track receptance (DESIGN section 3): magnitude in dB re 1 m/N and phase.\n"
-        "set terminal pngcairo size 900,800 noenhanced font ',10'\n"
-        "set output 'receptance.png'\n"
+     << io::png_terminal(900, 800, 10)
+     << "set output 'receptance.png'\n"
         "set datafile separator ','\n"
         "set multiplot layout 2,1 title " << io::gnuplot_quote(title) << "\n"
         "set grid\nset key top right\n"

@@ -18,8 +18,8 @@ namespace {
 std::string plot_script(const std::string& title, int central_sleeper) {
   std::ostringstream gp;
   const int col = central_sleeper + 2;
-  gp << "set terminal pngcairo size 1000,800 noenhanced font ',10'\n"
-        "set output 'simulation.png'\nset datafile separator ','\nset grid\n"
+  gp << io::png_terminal(1000, 800, 10)
+     << "set output 'simulation.png'\nset datafile separator ','\nset grid\n"
         "set multiplot layout 2,1 title " << io::gnuplot_quote(title) << "\n"
         "set ylabel 'ground force [kN] (positive downward)'\n"
         "plot 'ground_forces.csv' skip 1 using 1:($" << col << "/1e3) with lines lw 1.5 title 'sleeper "

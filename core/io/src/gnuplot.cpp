@@ -1,12 +1,15 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include <railvib/io/gnuplot.hpp>
 
+#include <railvib/core/error.hpp>
+
 #include <spawn.h>
 #include <fcntl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cstdlib>
+#include <fstream>
 #include <sstream>
 #include <vector>
 
@@ -67,6 +70,24 @@ bool run_gnuplot(const fs::path& script, const fs::path& working_dir, std::strin
     return false;
   }
   return true;
+}
+
+std::string png_terminal(int width_px, int height_px, int font_pt) {
+  return "set terminal pngcairo size " + std::to_string(width_px) + "," + std::to_string(height_px) + " noenhanced font '," +
+         std::to_string(font_pt) + "'\n";
+}
+
+fs::path write_gnuplot_script(const fs::path& dir, const std::string& name, const std::string& script) {
+  const fs::path file = dir / (name + ".gp");
+  std::ofstream gp(file);
+  gp << script;
+  gp.close();
+  if (!gp) throw InputError({file.string(), 0, 0}, "", "cannot write this file");
+  return file;
+}
+
+bool plot_figure(const fs::path& dir, const std::string& name, const std::string& script, std::string& why) {
+  return run_gnuplot(write_gnuplot_script(dir, name, script), dir, why);
 }
 
 }  // namespace railvib::io
