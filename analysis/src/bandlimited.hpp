@@ -9,10 +9,13 @@
 // padding of the spectrum, the Nyquist line split between ±f_N) -> square ->
 // spectrum -> times 1/(1 + i2πfτ) (the running mean (1/τ)∫e^{−(t−ξ)/τ}·dξ)
 // -> back, every other sample.
+#include <algorithm>
 #include <complex>
 #include <cstddef>
 #include <span>
 #include <vector>
+
+#include <railvib/analysis/fft.hpp>
 
 namespace railvib::analysis::detail {
 
@@ -29,5 +32,15 @@ struct BandlimitedRms {
 /// Zero padding (samples) that keeps the wrap-around of a running mean of
 /// time constant tau below e^{−40}, after a filter memory of `memory_s`.
 [[nodiscard]] std::size_t running_mean_padding(double dt_s, double tau_s, double memory_s);
+
+/// x into the transform's real buffer, zero-padded to its length, and the
+/// forward transform (unscaled): the spectrum the callers weight in place.
+inline std::span<std::complex<double>> padded_forward(RealFft& fft, std::span<const double> x) {
+  auto buf = fft.real_buffer();
+  std::copy(x.begin(), x.end(), buf.begin());
+  std::fill(buf.begin() + static_cast<std::ptrdiff_t>(x.size()), buf.end(), 0.0);
+  fft.forward();
+  return fft.complex_buffer();
+}
 
 }  // namespace railvib::analysis::detail

@@ -23,11 +23,7 @@ std::complex<double> kb_response_normalised(double x) {
 // v zero-padded to the transform's length, transformed and multiplied by
 // H(k·r_per_bin)/M (FFTW's unscaled round trip folded into the same pass).
 std::span<std::complex<double>> kb_weighted_spectrum(RealFft& fft, std::span<const double> v, double r_per_bin) {
-  auto buf = fft.real_buffer();
-  std::copy(v.begin(), v.end(), buf.begin());
-  std::fill(buf.begin() + static_cast<std::ptrdiff_t>(v.size()), buf.end(), 0.0);
-  fft.forward();
-  auto X = fft.complex_buffer();
+  auto X = detail::padded_forward(fft, v);
   const double inv_m = 1.0 / static_cast<double>(fft.size());
   for (std::size_t k = 0; k < X.size(); ++k) X[k] *= kb_response_normalised(static_cast<double>(k) * r_per_bin) * inv_m;
   return X;

@@ -69,11 +69,7 @@ std::vector<double> running_rms_bandlimited(std::span<const double> x, double dt
   if (!(tau_s > 0)) throw InputError("", "running RMS: time constant must be > 0");
   if (x.empty()) return {};
   RealFft fft(next_fast_size(x.size() + detail::running_mean_padding(dt_s, tau_s, 0.0)));
-  auto buf = fft.real_buffer();
-  std::copy(x.begin(), x.end(), buf.begin());
-  std::fill(buf.begin() + static_cast<std::ptrdiff_t>(x.size()), buf.end(), 0.0);
-  fft.forward();
-  auto X = fft.complex_buffer();
+  auto X = detail::padded_forward(fft, x);
   const double inv_m = 1.0 / static_cast<double>(fft.size());
   for (auto& v : X) v *= inv_m;
   return detail::bandlimited_running_rms(X, fft.size(), x.size(), dt_s, tau_s).rms;
