@@ -16,7 +16,7 @@ namespace {
 using railvib::integrators::OdeState;
 namespace odeint = boost::numeric::odeint;
 
-class Dopri5 final : public railvib::Integrator {
+class Dopri5 final : public railvib::integrators::OdeintIntegrator {
  public:
   explicit Dopri5(const railvib::Parameters& p)
       : abs_(railvib::require_positive(p, "abs_tolerance", p.number_or("abs_tolerance", 1e-9))),
@@ -24,28 +24,18 @@ class Dopri5 final : public railvib::Integrator {
         dt_min_(railvib::require_positive(p, "dt_min", p.number_or("dt_min", 1e-12))),
         stepper_(odeint::make_controlled(abs_, rel_, odeint::runge_kutta_dopri5<OdeState>())) {}
 
-  void initialize(railvib::DynamicSystem& system, railvib::IntegratorState& s, double dt) override {
-    dt_ = dt;
-    railvib::integrators::pack(s, x_);
-    s.qdd.resize(system.size());
-    q_.resize(system.size());
-    qd_.resize(system.size());
-  }
-
   bool step(railvib::DynamicSystem& system, railvib::IntegratorState& s, double t_end, std::string& why) override {
-    railvib::integrators::OdeintSystem ode(system, q_, qd_, s.qdd);
+    auto f = ode(system, s);
     for (int tries = 0; tries < 500; ++tries) {
       double h = 0;
       if (!railvib::integrators::next_step(dt_, s.t, t_end, false, h, why)) return false;
       const bool capped = h < dt_;
       double t = s.t;
-      if (stepper_.try_step(ode, x_, t, h) == odeint::success) {
+      if (stepper_.try_step(f, x_, t, h) == odeint::success) {
         if (!railvib::integrators::finite_state(x_, t, why, h)) return false;
         s.t = t;
         if (!capped) dt_ = h;  // the controller's proposal for the next step
-        railvib::integrators::unpack(x_, s);
-        dxdt_.resize(x_.size());
-        ode(x_, dxdt_, s.t);
+        accept(f, s);
         return true;
       }
       dt_ = h;
@@ -61,13 +51,9 @@ class Dopri5 final : public railvib::Integrator {
   }
 
   int order() const override { return 5; }
-  bool is_explicit() const override { return true; }
 
  private:
   double abs_, rel_, dt_min_;
-  double dt_ = 0;
-  OdeState x_, dxdt_;
-  Eigen::VectorXd q_, qd_;
   odeint::controlled_runge_kutta<odeint::runge_kutta_dopri5<OdeState>> stepper_;
 };
 

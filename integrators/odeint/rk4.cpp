@@ -13,41 +13,24 @@ namespace {
 
 using railvib::integrators::OdeState;
 
-class Rk4 final : public railvib::Integrator {
+class Rk4 final : public railvib::integrators::OdeintIntegrator {
  public:
   explicit Rk4(const railvib::Parameters&) {}
-
-  void initialize(railvib::DynamicSystem& system, railvib::IntegratorState& s, double dt) override {
-    dt_ = dt;
-    railvib::integrators::pack(s, x_);
-    s.qdd.resize(system.size());
-    q_.resize(system.size());
-    qd_.resize(system.size());
-  }
 
   bool step(railvib::DynamicSystem& system, railvib::IntegratorState& s, double t_end, std::string& why) override {
     double h = 0;
     if (!railvib::integrators::next_step(dt_, s.t, t_end, false, h, why)) return false;
-    railvib::integrators::OdeintSystem ode(system, q_, qd_, s.qdd);
-    stepper_.do_step(ode, x_, s.t, h);
+    auto f = ode(system, s);
+    stepper_.do_step(f, x_, s.t, h);
     s.t += h;
     if (!railvib::integrators::finite_state(x_, s.t, why, h)) return false;
-    railvib::integrators::unpack(x_, s);
-    ode(x_, dxdt_scratch(), s.t);  // q̈ at the new state, for the caller
+    accept(f, s);
     return true;
   }
 
   int order() const override { return 4; }
-  bool is_explicit() const override { return true; }
 
  private:
-  OdeState& dxdt_scratch() {
-    dxdt_.resize(x_.size());
-    return dxdt_;
-  }
-  double dt_ = 0;
-  OdeState x_, dxdt_;
-  Eigen::VectorXd q_, qd_;
   boost::numeric::odeint::runge_kutta4<OdeState> stepper_;
 };
 

@@ -67,6 +67,33 @@ inline bool finite_state(const OdeState& x, double t, std::string& why, double d
   return true;
 }
 
+/// What an explicit Odeint plugin keeps: the state x = [q; q̇] Odeint steps,
+/// the step size and the scratch of OdeintSystem. initialize() packs the
+/// state; accept() unpacks an accepted step and evaluates q̈ there.
+class OdeintIntegrator : public Integrator {
+ public:
+  void initialize(DynamicSystem& system, IntegratorState& s, double dt) override {
+    dt_ = dt;
+    pack(s, x_);
+    s.qdd.resize(system.size());
+    q_.resize(system.size());
+    qd_.resize(system.size());
+  }
+  [[nodiscard]] bool is_explicit() const override { return true; }
+
+ protected:
+  [[nodiscard]] OdeintSystem ode(DynamicSystem& system, IntegratorState& s) { return {system, q_, qd_, s.qdd}; }
+  /// q, q̇ of x_ into s, and q̈ at the new state (s.t), for the caller.
+  void accept(OdeintSystem& f, IntegratorState& s) {
+    unpack(x_, s);
+    dxdt_.resize(x_.size());
+    f(x_, dxdt_, s.t);
+  }
+  double dt_ = 0;
+  OdeState x_, dxdt_;
+  Eigen::VectorXd q_, qd_;
+};
+
 }  // namespace railvib::sdk
 
 // The names before the SDK had one namespace (issue 22), for existing plugins and code.
@@ -76,4 +103,5 @@ using sdk::OdeintSystem;
 using sdk::pack;
 using sdk::unpack;
 using sdk::finite_state;
+using sdk::OdeintIntegrator;
 }  // namespace railvib::integrators
