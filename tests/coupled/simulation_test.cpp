@@ -13,6 +13,7 @@
 
 #include "support/cli_runner.hpp"
 #include "support/coupled_fixtures.hpp"
+#include "support/power_car.hpp"
 #include "support/track_fixtures.hpp"
 
 using namespace railvib;
@@ -31,27 +32,14 @@ output_dt = 1e-2
 )" + extra;
 }
 
-struct Built {
-  Study study;
-  std::shared_ptr<const vehicle::VehicleModel> vehicle;
-  std::shared_ptr<const track::TrackModel> track;
-  vehicle::VehicleModel rigid;
-};
-
-Built build(const std::vector<std::string>& overrides = {}) {
-  Built b{parse_study(study_text(), "one-car.toml", overrides), nullptr, nullptr, {}};
-  const auto& vc = *b.study.vehicle;
-  b.vehicle = std::make_shared<const vehicle::VehicleModel>(build_vehicle_model(vc.composition, vc.model, {.speed_m_s = vc.speed_m_s}));
-  b.rigid = vehicle::on_rigid_rail(*b.vehicle, vc.hertz_constant_n_m1_5);
-  b.track = std::make_shared<const track::TrackModel>(*b.study.track, b.study.require_foundation());
-  return b;
-}
+// The case's models (support/power_car.hpp), built as coupled::simulate builds them.
+testing::CoupledCase build(const std::vector<std::string>& overrides = {}) { return testing::build_case(study_text(), overrides); }
 
 double sum(const std::vector<double>& v) { return std::accumulate(v.begin(), v.end(), 0.0); }
 
-Eigen::VectorXd static_state(const Built& b, coupled::CoupledSystem& sys, double t) {
+Eigen::VectorXd static_state(const testing::CoupledCase& b, coupled::CoupledSystem& sys, double t) {
   Eigen::VectorXd q = Eigen::VectorXd::Zero(sys.size());
-  q.head(sys.vehicle_dofs()) = vehicle::static_equilibrium(b.rigid).q;
+  q.head(sys.vehicle_dofs()) = vehicle::static_equilibrium(b.on_rigid_rail).q;
   coupled::solve_static_equilibrium(sys, t, q);
   return q;
 }
@@ -61,7 +49,7 @@ Eigen::VectorXd static_state(const Built& b, coupled::CoupledSystem& sys, double
 TEST_CASE("At rest on the track the ballast carries the vehicle's weight", "[fast][coupled]") {
   // Statics: the extra ballast force under a vehicle standing mid-track is
   // its weight; the clamped rail ends, 27 m away, take e^{-βx} ≈ 1e-13 of it.
-  const Built b = build({"track.sleepers=120"});  // 72 m: the car stands 27 m from either end
+  const testing::CoupledCase b = build({"track.sleepers=120"});  // 72 m: the car stands 27 m from either end
   const double weight = b.vehicle->total_mass_kg * vehicle::kGravity_m_s2;
   const double middle = 0.5 * (b.track->flexible_begin_x() + b.track->flexible_end_x());
   coupled::CoupledSystem on(b.vehicle, b.track, {}, b.study.vehicle->hertz_constant_n_m1_5, 0.0, middle + 8.5);
@@ -86,7 +74,7 @@ TEST_CASE("A slow vehicle loads the track quasi-statically", "[fast][coupled]") 
   // barely excited by the gentle transition) respond quasi-statically: the
   // ground force under the central sleeper follows the static solution for
   // the vehicle at the same place. 2 %: the dynamic part left at this speed.
-  const Built b = build({"simulation.start_x=5.0", "simulation.duration=4.0"});
+  const testing::CoupledCase b = build({"simulation.start_x=5.0", "simulation.duration=4.0"});
   const auto r = coupled::simulate(b.study);
   REQUIRE(r.time_s.size() == 401);
   coupled::CoupledSystem sys(b.vehicle, b.track, {}, b.study.vehicle->hertz_constant_n_m1_5, 5.0, 5.0);
