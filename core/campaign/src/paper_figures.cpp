@@ -14,12 +14,6 @@ struct Verdict {
   std::string cell;
 };
 
-std::string pct(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%+.0f %%", v);
-  return b;
-}
-
 // Within ±tol (a fraction) of the paper's value.
 Verdict near_relative(const MetricRow* r, double paper, double tol) {
   if (!r || r->summary.n == 0) return {"–"};

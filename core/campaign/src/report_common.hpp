@@ -147,6 +147,13 @@ inline std::string spread(const MetricRow* r, double scale = 1) {
          report_number(s.max * scale) + "], n = " + std::to_string(s.n);
 }
 
+// A signed percentage, rounded to whole percent ("+3 %").
+inline std::string pct(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%+.0f %%", v);
+  return b;
+}
+
 // --- report_statistics.cpp: statistics.csv, summary.csv, one figure per swept number.
 std::vector<MetricRow> write_statistics(const fs::path& file, const Plan& p, const RecordFn& record);
 std::vector<std::size_t> write_summary(const fs::path& file, const Plan& p, const RecordFn& record);
