@@ -7,6 +7,7 @@
 
 #include <Eigen/SparseCholesky>
 
+#include <railvib/coupled/simulation.hpp>
 #include <railvib/multibody/dynamics.hpp>
 
 #include "contact_stage_solver.hpp"
@@ -17,6 +18,10 @@ struct CoupledSystem::MassSolver {
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt;
   bool ok = false;
 };
+
+CoupledSystem::CoupledSystem(const Problem& problem, double x_shift_m)
+    : CoupledSystem(problem.vehicle, problem.track, problem.profile, problem.hertz_constant_n_m1_5, problem.speed_m_s(),
+                    x_shift_m, contact_surface(problem)) {}
 
 CoupledSystem::CoupledSystem(std::shared_ptr<const vehicle::VehicleModel> vehicle,
                              std::shared_ptr<const track::TrackModel> track, irregularity::RailProfile profile,

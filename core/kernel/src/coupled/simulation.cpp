@@ -134,6 +134,11 @@ Passage passage(const Problem& problem, const Options& o) {
   return p;
 }
 
+ProfileRange profile_range(const Problem& problem, const Options& options) {
+  const Passage p = passage(problem, options);
+  return {p.x_begin_m - 1.0, p.x_end_m + 1.0};
+}
+
 int solve_static_equilibrium(CoupledSystem& system, double t, Eigen::VectorXd& q) {
   const int n = system.size();
   const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n);
@@ -193,8 +198,7 @@ RunSummary simulate(const Problem& problem, Integrator& integrator, const Option
   problem.validate();
   options.validate(problem);
   const Passage pass = passage(problem, options);
-  CoupledSystem system(problem.vehicle, problem.track, problem.profile, problem.hertz_constant_n_m1_5, problem.speed_m_s(),
-                       pass.start_x_m, contact_surface(problem));
+  CoupledSystem system(problem, pass.start_x_m);
   if (integrator.is_explicit()) {
     Eigen::VectorXd probe = Eigen::VectorXd::Zero(system.size()), probe_qdd(system.size());
     if (!system.acceleration(0.0, probe, probe, probe_qdd)) {

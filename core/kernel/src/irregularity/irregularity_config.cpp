@@ -36,6 +36,11 @@ void validate_wheel_flats(const std::vector<WheelFlat>& flats, const std::string
 }
 
 RailProfile make_rail_profile(const IrregularityConfig& c, double x_begin_m, double x_end_m) {
+  return make_rail_profile(c, x_begin_m, x_end_m, [](const std::filesystem::path& f) { return measured_profile(f); });
+}
+
+RailProfile make_rail_profile(const IrregularityConfig& c, double x_begin_m, double x_end_m,
+                              const MeasuredProfileReader& read_measured) {
   c.validate();
   RailProfile p;
   switch (c.kind) {
@@ -46,7 +51,7 @@ RailProfile make_rail_profile(const IrregularityConfig& c, double x_begin_m, dou
                          x_begin_m, x_end_m, c.components);
       break;
     }
-    case IrregularityConfig::Kind::profile: p = measured_profile(c.profile_file); break;
+    case IrregularityConfig::Kind::profile: p = read_measured(c.profile_file); break;
   }
   for (const auto& d : c.defects) p.add_defect(d);
   return p;

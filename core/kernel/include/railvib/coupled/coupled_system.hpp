@@ -40,6 +40,8 @@
 
 namespace railvib::coupled {
 
+struct Problem;
+
 /// What the wheels meet besides the rail profile's h(x): an optional taper
 /// τ(x) of its sampled part, and flats on the wheels.
 struct ContactSurface {
@@ -54,6 +56,10 @@ class CoupledSystem final : public DynamicSystem {
   CoupledSystem(std::shared_ptr<const vehicle::VehicleModel> vehicle, std::shared_ptr<const track::TrackModel> track,
                 irregularity::RailProfile profile, double hertz_n_m1_5, double speed_m_s, double x_shift_m,
                 ContactSurface surface = {});
+  /// The system of `problem`: its models, profile and Hertz constant, the
+  /// speed its vehicle was built with (VehicleModel::speed_m_s) and its
+  /// contact surface (contact_surface(problem), simulation.hpp).
+  CoupledSystem(const Problem& problem, double x_shift_m);
 
   [[nodiscard]] int size() const override { return nv_ + nt_; }
   [[nodiscard]] int vehicle_dofs() const noexcept { return nv_; }

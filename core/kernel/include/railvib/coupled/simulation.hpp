@@ -65,6 +65,16 @@ struct Passage {
 };
 [[nodiscard]] Passage passage(const Problem& problem, const Options& options);
 
+/// The stretch of rail a profile must cover for `problem` run with
+/// `options`: the wheels' travel (Passage::x_begin_m to x_end_m) and 1 m
+/// either side. Problem::profile sampled over it is what every study
+/// command runs on (study::problem_of).
+struct ProfileRange {
+  double x_begin_m = 0;
+  double x_end_m = 0;
+};
+[[nodiscard]] ProfileRange profile_range(const Problem& problem, const Options& options);
+
 struct RunSummary {
   std::size_t samples = 0;
   int steps = 0;

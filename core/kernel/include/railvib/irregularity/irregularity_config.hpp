@@ -14,6 +14,7 @@
 //                                 (rigid approach and transition zones, docs/simulation.md)
 //   wheel_flats = [{ wheelset = 0, length = 0.05, depth = 1e-4 }]  m; depth L²/(16R) by default
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -52,5 +53,11 @@ void validate_wheel_flats(const std::vector<WheelFlat>& flats, const std::string
 
 /// The profile the config describes (checked first), covering [x_begin, x_end] (m).
 [[nodiscard]] RailProfile make_rail_profile(const IrregularityConfig& c, double x_begin_m, double x_end_m);
+/// The same, reading a measured profile (kind profile) through `read_measured`
+/// instead of measured_profile() (a caller that runs many cases on one file
+/// reads it once).
+using MeasuredProfileReader = std::function<RailProfile(const std::filesystem::path&)>;
+[[nodiscard]] RailProfile make_rail_profile(const IrregularityConfig& c, double x_begin_m, double x_end_m,
+                                            const MeasuredProfileReader& read_measured);
 
 }  // namespace railvib::irregularity
