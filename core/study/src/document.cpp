@@ -291,6 +291,20 @@ std::optional<Table> Table::optional_table(const std::string& key) const {
   if (t == nullptr) fail(key, "must be a table, got " + type_name(*n));
   return Table(doc_, t, qualified(key));
 }
+namespace {
+void leaf_paths_of(const toml::table& t, const std::string& prefix, std::vector<std::string>& out) {
+  for (const auto& [k, v] : t) {
+    const std::string path = prefix.empty() ? std::string(k.str()) : prefix + "." + std::string(k.str());
+    if (const auto* sub = v.as_table()) leaf_paths_of(*sub, path, out);
+    else out.push_back(path);
+  }
+}
+}  // namespace
+std::vector<std::string> Table::leaf_paths() const {
+  std::vector<std::string> out;
+  leaf_paths_of(*as_table(node_), "", out);
+  return out;
+}
 std::vector<Table> Table::tables(const std::string& key) const {
   auto n = static_cast<const toml::node*>(get(key));
   if (n == nullptr) throw InputError(where(), qualified(key), "missing: expected an array of tables");
@@ -432,6 +446,12 @@ void Table::finish() const {
                        keys::unknown_key_reason(key, names_table(node), table_label(name_), valid));
     }
   }
+}
+
+std::string toml_string(const std::string& text) {
+  std::ostringstream quoted;
+  quoted << toml::value<std::string>(text);
+  return quoted.str();
 }
 
 }  // namespace railvib::study

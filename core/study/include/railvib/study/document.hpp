@@ -74,6 +74,10 @@ class Table {
   [[nodiscard]] std::optional<Table> optional_table(const std::string& key) const;
   /// An array of tables (`[[x]]` or `x = [{…}, {…}]`).
   [[nodiscard]] std::vector<Table> tables(const std::string& key) const;
+  /// Dotted paths of the values below this table that are not tables
+  /// ("speed_kmh", "track.sleepers"), sub-tables expanded, in key order.
+  /// Reads nothing (marks no key used).
+  [[nodiscard]] std::vector<std::string> leaf_paths() const;
 
   /// The flat scalar/array-of-number keys of this table as Parameters for a
   /// plugin, except `skip`. Marks them used here: the plugin host checks them.
@@ -128,5 +132,8 @@ class Document : public std::enable_shared_from_this<Document> {
   std::filesystem::path file_;
   std::unique_ptr<Impl> impl_;
 };
+
+/// `text` as a TOML string (quoted, escaped), as --set reads a value.
+[[nodiscard]] std::string toml_string(const std::string& text);
 
 }  // namespace railvib::study

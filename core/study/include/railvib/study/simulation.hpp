@@ -2,7 +2,8 @@
 #pragma once
 // A coupled run as a study asks for it ([track], [foundation], [vehicle],
 // [simulation], optional [irregularity]): the study's plugins and sections
-// turned into the library's simulation (coupled/simulation.hpp).
+// turned into the library's simulation (coupled/simulation.hpp), through
+// the builders of study/builders.hpp.
 #include <railvib/coupled/simulation.hpp>
 
 namespace railvib {
@@ -11,8 +12,11 @@ struct Study;
 
 namespace railvib::study {
 
-/// Builds the coupled system of a study and runs it.
+/// Builds the coupled problem of a study (study::problem_of) and runs it.
 [[nodiscard]] coupled::SimulationResult simulate(const Study& study);
+/// Runs `problem` (built from `study`, e.g. by problem_models_of() once and
+/// given its rail sample) with the study's [simulation] integrator and options.
+[[nodiscard]] coupled::SimulationResult simulate(const Study& study, const coupled::Problem& problem);
 /// The same, handing every sample to `observer` (which may throw to stop the run).
 coupled::RunSummary simulate(const Study& study, coupled::Observer& observer);
 

@@ -90,4 +90,5 @@ struct Study {
 
 // What a study runs (the adapters over the library), for the callers of
 // load_study that go on to run it.
+#include <railvib/study/builders.hpp>
 #include <railvib/study/simulation.hpp>
