@@ -17,9 +17,8 @@ else()
 endif()
 message(STATUS "railvib: MPI study runs ${RAILVIB_WITH_MPI}")
 railvib_library(campaign SOURCES ${RAILVIB_CAMPAIGN_SOURCES})
-# plan.cpp reads the campaign file's [sweep] table itself (toml++).
-target_link_libraries(railvib_campaign PUBLIC railvib_study railvib_soil railvib_analysis railvib_io
-  PRIVATE tomlplusplus::tomlplusplus)
+# The campaign file is read through railvib::study (toml++ stays private to it).
+target_link_libraries(railvib_campaign PUBLIC railvib_study railvib_soil railvib_analysis railvib_io)
 if(RAILVIB_WITH_MPI)
   target_link_libraries(railvib_campaign PRIVATE MPI::MPI_CXX)
 endif()

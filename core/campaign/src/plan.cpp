@@ -7,8 +7,6 @@
 #include <set>
 #include <sstream>
 
-#include <toml++/toml.h>
-
 #include <railvib/campaign/case_record.hpp>
 #include <railvib/io/csv.hpp>
 
@@ -17,27 +15,6 @@ namespace railvib::campaign {
 namespace fs = std::filesystem;
 
 namespace {
-
-// Dotted paths of the leaves of the [sweep] table (toml++ only lists the
-// keys; the values are read through study::Table, which checks and locates).
-void sweep_paths(const toml::table& t, const std::string& prefix, std::vector<std::string>& out) {
-  for (const auto& [k, v] : t) {
-    const std::string path = prefix.empty() ? std::string(k.str()) : prefix + "." + std::string(k.str());
-    if (const auto* sub = v.as_table()) sweep_paths(*sub, path, out);
-    else out.push_back(path);
-  }
-}
-
-std::vector<std::string> list_sweep_keys(const fs::path& file) {
-  std::vector<std::string> keys;
-  try {
-    const toml::table root = toml::parse_file(file.string());
-    if (const auto* s = root.get("sweep"); s != nullptr && s->is_table()) sweep_paths(*s->as_table(), "", keys);
-  } catch (const toml::parse_error&) {
-    // Document::load has already reported syntax errors.
-  }
-  return keys;
-}
 
 // The table holding the leaf of a dotted path below `t`, and the leaf's name.
 std::pair<study::Table, std::string> leaf(const study::Table& t, const std::string& path) {
@@ -67,11 +44,7 @@ Sweep read_sweep(const study::Table& sweep, const std::string& path) {
     } catch (const InputError&) {
       throw InputError(s.where, "sweep." + path, "must be an array of numbers or an array of strings");
     }
-    for (const auto& w : words) {
-      std::ostringstream quoted;  // TOML's own quoting, as --set reads it
-      quoted << toml::value<std::string>(w);
-      s.values.push_back(quoted.str());
-    }
+    for (const auto& w : words) s.values.push_back(study::toml_string(w));
   }
   if (s.values.empty()) throw InputError(s.where, "sweep." + path, "empty: give at least one value");
   return s;
@@ -204,7 +177,7 @@ Plan read_plan(const fs::path& file, const std::vector<std::string>& overrides, 
     }
     if (root.has("sweep")) {
       const study::Table sweep = root.table("sweep");
-      for (const auto& path : list_sweep_keys(file)) plan.sweeps.push_back(read_sweep(sweep, path));
+      for (const auto& path : sweep.leaf_paths()) plan.sweeps.push_back(read_sweep(sweep, path));
       if (plan.sweeps.empty()) root.fail("sweep", "empty: give a study key and its values, e.g. vehicle.speed_kmh = [250, 300]");
     }
     root.finish();
