@@ -18,6 +18,8 @@
 #include <railvib/campaign/spectral_peak.hpp>
 #include <railvib/core/parallel.hpp>
 #include <railvib/io/csv.hpp>
+#include <railvib/io/provenance.hpp>
+#include <railvib/study/builders.hpp>
 #include <railvib/track/track_model.hpp>
 
 namespace railvib::campaign {
@@ -223,57 +225,142 @@ class FreeFieldModels {
   std::map<std::string, std::shared_ptr<Slot>> slots_;
 };
 
-// The studies of the points whose cases this process runs now: loaded when
-// the first of their cases starts, the least recently used dropped when
-// more than `keep` are held (a point's cases are handed out together,
-// Plan::run_order).
-class PointStudies {
+// What the cases of one configuration at one sweep point share: its study,
+// read once, and the models of its problem (track on its foundation,
+// vehicle, contact; study::problem_models_of) and its free-field site, built
+// once; a case adds only its rail sample. The models are built by the first
+// case that needs them (the others wait for it; an error reaches each case
+// as its own). The least recently used point goes when more than `keep` are
+// held (a point's cases are handed out together, Plan::run_order).
+struct PointModels {
+  Study study;
+  std::shared_ptr<const coupled::Problem> problem;  ///< without a rail profile
+  std::optional<propagation::Site> site;            ///< when the study has [soil] receivers
+};
+
+class PointCache {
  public:
-  PointStudies(const Plan& plan, std::size_t keep) : plan_(plan), keep_(std::max<std::size_t>(keep, 1)) {}
-  Study case_study(std::size_t i) {
-    const std::size_t key = plan_.cases[i].configuration * plan_.points.size() + plan_.cases[i].point;
-    std::shared_ptr<const Study> st;
-    {
-      std::lock_guard lock(m_);
-      if (auto it = held_.find(key); it != held_.end()) st = it->second.study, it->second.used = ++clock_;
-    }
-    if (!st) {
-      st = std::make_shared<const Study>(plan_.point_study(plan_.cases[i].configuration, plan_.cases[i].point));
-      std::lock_guard lock(m_);
-      held_[key] = {st, ++clock_};
-      while (held_.size() > keep_)
-        held_.erase(std::min_element(held_.begin(), held_.end(), [](const auto& a, const auto& b) { return a.second.used < b.second.used; }));
-    }
-    Study out = *st;
-    plan_.apply_sample(i, out);
-    return out;
+  PointCache(const Plan& plan, std::size_t keep) : plan_(plan), keep_(std::max<std::size_t>(keep, 1)) {}
+  /// The study of a configuration at a point (parsed once while held).
+  std::shared_ptr<const Study> study(std::size_t configuration, std::size_t point) {
+    return slot(configuration, point)->study.get();
+  }
+  /// The point models of case `i`'s point.
+  std::shared_ptr<const PointModels> models(std::size_t i) {
+    const auto s = slot(plan_.cases[i].configuration, plan_.cases[i].point);
+    std::call_once(s->built, [&] {
+      try {
+        auto m = std::make_shared<PointModels>();
+        m->study = *s->study.get();
+        m->problem = std::make_shared<const coupled::Problem>(study::problem_models_of(m->study));
+        if (m->study.soil && !m->study.soil->receivers_m.empty()) m->site = study::site_of(m->study);
+        s->models.set_value(std::move(m));
+      } catch (...) {
+        s->models.set_exception(std::current_exception());
+      }
+    });
+    return s->models_future.get();
   }
 
  private:
-  struct Held {
-    std::shared_ptr<const Study> study;
+  struct Slot {
+    std::shared_future<std::shared_ptr<const Study>> study;
+    std::once_flag built;
+    std::promise<std::shared_ptr<const PointModels>> models;
+    std::shared_future<std::shared_ptr<const PointModels>> models_future{models.get_future().share()};
     std::uint64_t used = 0;
   };
+  std::shared_ptr<Slot> slot(std::size_t ci, std::size_t pi) {
+    const std::size_t key = ci * plan_.points.size() + pi;
+    std::shared_ptr<Slot> s;
+    std::promise<std::shared_ptr<const Study>> load;
+    bool first = false;
+    {
+      std::lock_guard lock(m_);
+      auto& held = held_[key];
+      if (!held) {
+        held = std::make_shared<Slot>();
+        held->study = load.get_future().share();
+        first = true;
+      }
+      held->used = ++clock_;
+      s = held;
+      while (held_.size() > keep_)
+        held_.erase(std::min_element(held_.begin(), held_.end(), [](const auto& a, const auto& b) { return a.second->used < b.second->used; }));
+    }
+    if (first) {
+      try {
+        load.set_value(std::make_shared<const Study>(plan_.point_study(ci, pi)));
+      } catch (...) {
+        load.set_exception(std::current_exception());
+      }
+    }
+    return s;
+  }
   const Plan& plan_;
   std::size_t keep_;
   std::mutex m_;
   std::uint64_t clock_ = 0;
-  std::map<std::size_t, Held> held_;
+  std::map<std::size_t, std::shared_ptr<Slot>> held_;
 };
 
-// Simulation, free field and analysis of case `k`, its files in `dir`.
-void run_case(const Plan& plan, const Case& k, Study st, const fs::path& dir, FreeFieldModels& models, CaseResult& c,
-              const std::function<void(double)>& advance) {
+// Measured rail profiles (kind "profile"), each file read once by the first
+// case that needs it and shared by every case of this process.
+class MeasuredProfiles {
+ public:
+  explicit MeasuredProfiles(irregularity::MeasuredProfileReader read) : read_(std::move(read)) {
+    if (!read_) read_ = [](const fs::path& f) { return irregularity::measured_profile(f); };
+  }
+  irregularity::RailProfile get(const fs::path& file) {
+    std::shared_ptr<Slot> s;
+    {
+      std::lock_guard lock(m_);
+      auto& slot = slots_[file];
+      if (!slot) slot = std::make_shared<Slot>();
+      s = slot;
+    }
+    std::call_once(s->once, [&] {
+      try {
+        s->value.set_value(read_(file));
+      } catch (...) {
+        s->value.set_exception(std::current_exception());
+      }
+    });
+    return s->future.get();
+  }
+
+ private:
+  struct Slot {
+    std::once_flag once;
+    std::promise<irregularity::RailProfile> value;
+    std::shared_future<irregularity::RailProfile> future{value.get_future().share()};
+  };
+  irregularity::MeasuredProfileReader read_;
+  std::mutex m_;
+  std::map<fs::path, std::shared_ptr<Slot>> slots_;
+};
+
+// Simulation, free field and analysis of case `i`, its files in `dir`: the
+// point's models with the case's rail sample.
+void run_case(const Plan& plan, std::size_t i, PointCache& points, MeasuredProfiles& measured, const fs::path& dir,
+              FreeFieldModels& models, CaseResult& c, const std::function<void(double)>& advance) {
   constexpr double kSimulationShare = 0.7;  // of a case's progress bar (the rest: free field)
+  const Case& k = plan.cases[i];
+  Study st = *points.study(k.configuration, k.point);
+  plan.apply_sample(i, st);
   (void)st.require_simulation();
   auto& sim = *st.simulation;
   sim.options.progress = [&, last = std::size_t{0}](std::size_t done, std::size_t total) mutable {
     if (done - last >= total / 50 || done == total) advance(kSimulationShare * static_cast<double>(done) / static_cast<double>(total)), last = done;
   };
   auto t0 = Clock::now();
+  const auto point = points.models(i);
   soil::GroundForces forces;
   {
-    const coupled::SimulationResult r = study::simulate(st);
+    coupled::Problem problem = *point->problem;
+    problem.profile = study::rail_profile_of(problem, st.irregularity ? &*st.irregularity : nullptr, sim.options,
+                                             [&](const fs::path& f) { return measured.get(f); });
+    const coupled::SimulationResult r = study::simulate(st, problem);
     c.simulate_s = seconds_since(t0);
     const auto& tc = st.require_track();
     reduce_forces(r, tc, c);
@@ -292,13 +379,10 @@ void run_case(const Plan& plan, const Case& k, Study st, const fs::path& dir, Fr
     forces = coupled::to_ground_forces(r);
   }
   advance(kSimulationShare);
-  if (!st.soil || st.soil->receivers_m.empty()) return;
+  if (!point->site) return;
 
   t0 = Clock::now();
-  const auto& tc = st.require_track();
-  const soil::Footprint fp = st.free_field_footprint();  // checked when planned
-  const propagation::Site site{st.soil->layers, fp, tc.spacing_m, tc.sleepers / 2, st.soil->receivers_m};
-  const auto model = models.get(site, forces, c);
+  const auto model = models.get(*point->site, forces, c);
   const auto r = model->velocity(forces, 1);
   c.receivers_m = model->site().receivers_m;
   c.velocity_m_s = r.velocity_m_s;
@@ -337,6 +421,9 @@ CampaignResult run_plan(const Plan& plan, const fs::path& folder, const RunOptio
   LocalDistributor local(options.threads);
   CaseDistributor& dist = options.distributor ? *options.distributor : local;
   const bool root = dist.root();
+  // Each worker of this process holds one point's study, models and soil set at a time, and one more for the next case.
+  const auto keep = static_cast<std::size_t>(worker_count(options.threads, C)) + 1;
+  PointCache point_cache(plan, keep);
 
   // 1. Receptance of each configuration at each sweep point (its study
   // without a sample), and the references of Fig. 9 on the reference track:
@@ -357,7 +444,8 @@ CampaignResult run_plan(const Plan& plan, const fs::path& folder, const RunOptio
     std::vector<Job> jobs;
     for (const auto& [ci, pi] : points)
       jobs.push_back({ci, pi, nullptr, pi == 0 ? &out.receptance[ci] : nullptr, folder / plan.point_folder(ci, pi) / "receptance.csv"});
-    const Study ref = plan.point_study(plan.reference, 0);
+    const auto held_ref = point_cache.study(plan.reference, 0);
+    const Study& ref = *held_ref;
     if (ref.soil && ref.track && ref.track->sleeper_length_m > 0 && ref.track->sleeper_width_m > 0) {
       out.reference_receptance.reserve(2);
       auto add = [&](const char* model, const char* label) {
@@ -373,7 +461,8 @@ CampaignResult run_plan(const Plan& plan, const fs::path& folder, const RunOptio
     const int threads = dist.size() > 1 ? 1 : options.threads;
     parallel_for(jobs.size(), worker_count(threads, jobs.size()), Schedule::interleaved, [&](std::size_t n, int) {
       const Job& j = jobs[jobs.size() - 1 - n];
-      const Study st = plan.point_study(j.configuration, j.point);
+      const auto held = point_cache.study(j.configuration, j.point);
+      const Study& st = *held;
       Parameters params("foundation", {});
       const auto foundation = j.model ? st.plugin_loader().make_foundation(j.model, params, st.plugin_context()) : st.require_foundation();
       const track::TrackModel model(st.require_track(), foundation);
@@ -384,6 +473,13 @@ CampaignResult run_plan(const Plan& plan, const fs::path& folder, const RunOptio
       if (!j.file.empty()) {
         fs::create_directories(j.file.parent_path());
         write_receptance(j.file, r.frequency_hz, r.receptance);
+        // Provenance of the configuration at this point (issue 23), as a
+        // single command has it: run.json with its overrides, and its
+        // effective study as study.toml.
+        io::Provenance provenance = io::collect_provenance();
+        provenance.overrides = plan.point_overrides(j.configuration, j.point);
+        provenance.threads = options.threads;
+        io::write_provenance(j.file.parent_path(), provenance, st.document->to_toml());
       }
       clock.report(static_cast<double>(++done) / static_cast<double>(jobs.size()));
     });
@@ -413,10 +509,8 @@ CampaignResult run_plan(const Plan& plan, const fs::path& folder, const RunOptio
     }
     todo = plan.run_order(std::move(todo));
   }
-  // Each worker of this process holds one point's study and one soil set at a time, and one more for the next case.
-  const auto keep = static_cast<std::size_t>(worker_count(options.threads, C)) + 1;
   FreeFieldModels models(options, keep);
-  PointStudies studies(plan, keep);
+  MeasuredProfiles measured(options.read_measured_profile);
   std::mutex m;
   std::vector<double> fraction(C, 1.0);  // of each case; the resumed ones are done
   for (std::size_t i : todo) fraction[i] = 0;
@@ -447,7 +541,7 @@ CampaignResult run_plan(const Plan& plan, const fs::path& folder, const RunOptio
             name.starts_with(std::string(kCaseFailure) + ".tmp-"))
           fs::remove(e.path());
       }
-      run_case(plan, k, studies.case_study(i), dir, models, c, [&](double f) { advance(i, f, true); });
+      run_case(plan, i, point_cache, measured, dir, models, c, [&](double f) { advance(i, f, true); });
       write_case_marker(dir, case_hash(plan, i, options.free_field), encode_case(c, shows_series(plan, i)));
     } catch (const Error& e) {
       c = CaseResult{};

@@ -30,6 +30,7 @@
 #include <railvib/analysis/attenuation.hpp>
 #include <railvib/campaign/plan.hpp>
 #include <railvib/campaign/train_geometry.hpp>
+#include <railvib/irregularity/irregularity_config.hpp>
 #include <railvib/soil/free_field.hpp>
 #include <railvib/track/receptance.hpp>
 
@@ -76,6 +77,10 @@ struct RunOptions {
   bool resume = false;
   /// Shares the cases among processes (nullptr: all in this one).
   CaseDistributor* distributor = nullptr;
+  /// Reads a measured rail profile (irregularity kind "profile"); each file
+  /// is read once per process and shared by its cases. Empty:
+  /// irregularity::measured_profile().
+  irregularity::MeasuredProfileReader read_measured_profile{};
 };
 
 /// The per-case numbers the statistics and the report use.
