@@ -101,17 +101,9 @@ struct LoopTime {
 LoopTime time_loop(const railvib::Study& study) {
   using namespace railvib;
   const auto& sc = study.require_simulation();
-  const auto& vc = study.require_vehicle();
-  coupled::Problem problem;
-  problem.track = std::make_shared<const track::TrackModel>(study.require_track(), study.require_foundation());
-  problem.vehicle = std::make_shared<const vehicle::VehicleModel>(
-      build_vehicle_model(vc.composition, vc.model, {.speed_m_s = vc.speed_m_s}));
-  problem.hertz_constant_n_m1_5 = vc.hertz_constant_n_m1_5;
+  const coupled::Problem problem = study::problem_of(study);
   const coupled::Passage pass = coupled::passage(problem, sc.options);
-  if (study.irregularity)
-    problem.profile = irregularity::make_rail_profile(*study.irregularity, pass.x_begin_m - 1.0, pass.x_end_m + 1.0);
-  coupled::CoupledSystem system(problem.vehicle, problem.track, problem.profile, problem.hertz_constant_n_m1_5,
-                                problem.speed_m_s(), pass.start_x_m);
+  coupled::CoupledSystem system(problem, pass.start_x_m);
   const auto integrator = study.plugin_loader().make_integrator(sc.integrator, sc.integrator_parameters);
   coupled::StaticStart start = coupled::start_at_static_equilibrium(problem, system);
   IntegratorState& s = start.state;

@@ -68,9 +68,8 @@ int run_freefield(int argc, char** argv) {
   const double speed_kmh = speed_given.value_or(300), dt = dt_given.value_or(1e-3), duration = duration_given.value_or(0);
   const Study study = load_study(args.study, args.overrides);
   const auto& tc = study.require_track();
+  const propagation::Site site = study::site_of(study);
   const auto& sc = study.require_soil();
-  if (sc.receivers_m.empty()) throw InputError(sc.where, "soil.receivers", "missing: this command needs receiver distances");
-  const soil::Footprint fp = study.free_field_footprint();
 
   soil::GroundForces forces;
   if (synthetic) {
@@ -107,7 +106,6 @@ int run_freefield(int argc, char** argv) {
   }
 
   const auto t0 = std::chrono::steady_clock::now();
-  const propagation::Site site{sc.layers, fp, tc.spacing_m, tc.sleepers / 2, sc.receivers_m};
   const auto r = propagation::free_field_velocity(forces, site, ff);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 

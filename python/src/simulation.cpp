@@ -128,17 +128,13 @@ FreeFieldResult free_field(const PyStudy& py_study, const SimulationResult& run,
     std::vector<double> receivers;
   };
   Out o = without_gil([&] {
-    const auto& tc = study->require_track();
-    const auto& sc = study->require_soil();
-    if (sc.receivers_m.empty()) throw InputError(sc.where, "soil.receivers", "missing: the free field needs receiver distances");
-    const soil::Footprint fp = study->free_field_footprint();
-    const propagation::Site site{sc.layers, fp, tc.spacing_m, tc.sleepers / 2, sc.receivers_m};
+    const propagation::Site site = study::site_of(*study);
     const soil::GroundForces forces = ground_forces(run);
     // The CLI's cache (railvib study): the same folder, file names and keys.
     const std::filesystem::path dir = cache ? cache_dir.value_or(campaign::default_cache_dir()) : std::filesystem::path{};
-    if (dir.empty()) return Out{propagation::free_field_velocity(forces, site, options), sc.receivers_m};
+    if (dir.empty()) return Out{propagation::free_field_velocity(forces, site, options), site.receivers_m};
     const propagation::FreeFieldModel model(site, forces.sleeper, forces.time_s.size(), forces.dt_s(), options, dir);
-    return Out{model.velocity(forces), sc.receivers_m};
+    return Out{model.velocity(forces), site.receivers_m};
   });
   const std::size_t n_r = o.r.velocity_m_s.size(), n_t = o.r.time_s.size();
   std::vector<double> v(n_r * n_t);
