@@ -164,6 +164,30 @@ class LocalDistributor final : public CaseDistributor {
   int threads_;
 };
 
+// A value made once, by the first caller that needs it; the others wait for
+// it, and an error reaches each of them as its own.
+template <class T>
+class Once {
+ public:
+  template <class Make>
+  const T& get(Make&& make) {
+    std::call_once(flag_, [&] {
+      try {
+        value_.set_value(make());
+      } catch (...) {
+        value_.set_exception(std::current_exception());
+      }
+    });
+    return future_.get();
+  }
+  [[nodiscard]] bool ready() const { return future_.wait_for(std::chrono::seconds(0)) == std::future_status::ready; }
+
+ private:
+  std::once_flag flag_;
+  std::promise<T> value_;
+  std::shared_future<T> future_{value_.get_future().share()};
+};
+
 // Soil transfer functions per site and record shape, built once in this
 // process by the first case that needs them (the others wait for it). With
 // a cache folder at most `keep` sets stay in memory (the least recently used
@@ -176,35 +200,29 @@ class FreeFieldModels {
   std::shared_ptr<const propagation::FreeFieldModel> get(const propagation::Site& site, const soil::GroundForces& f, CaseResult& c) {
     const std::string key = site_key(site, f.sleeper.size(), f.time_s.size(), f.dt_s());
     std::shared_ptr<Slot> slot;
-    bool build = false;
     {
       std::lock_guard lock(m_);
       auto& s = slots_[key];
-      if (!s) s = std::make_shared<Slot>(), build = true;
+      const bool build = !s;
+      if (build) s = std::make_shared<Slot>();
       s->used = ++clock_;
       slot = s;
       if (build && !o_.cache_dir.empty()) forget_one();
     }
-    if (build) {
-      try {
-        auto model = o_.cache_dir.empty()
-                         ? std::make_shared<const propagation::FreeFieldModel>(site, f.sleeper, f.time_s.size(), f.dt_s(), o_.free_field)
-                         : std::make_shared<const propagation::FreeFieldModel>(site, f.sleeper, f.time_s.size(), f.dt_s(), o_.free_field,
-                                                                               o_.cache_dir);
-        c.free_field_built = true;
-        c.free_field_from_cache = model->from_cache();
-        slot->value.set_value(std::move(model));
-      } catch (...) {
-        slot->value.set_exception(std::current_exception());
-      }
-    }
-    return slot->future.get();
+    return slot->model.get([&] {
+      auto model = o_.cache_dir.empty()
+                       ? std::make_shared<const propagation::FreeFieldModel>(site, f.sleeper, f.time_s.size(), f.dt_s(), o_.free_field)
+                       : std::make_shared<const propagation::FreeFieldModel>(site, f.sleeper, f.time_s.size(), f.dt_s(), o_.free_field,
+                                                                             o_.cache_dir);
+      c.free_field_built = true;
+      c.free_field_from_cache = model->from_cache();
+      return model;
+    });
   }
 
  private:
   struct Slot {
-    std::promise<std::shared_ptr<const propagation::FreeFieldModel>> value;
-    std::shared_future<std::shared_ptr<const propagation::FreeFieldModel>> future{value.get_future().share()};
+    Once<std::shared_ptr<const propagation::FreeFieldModel>> model;
     std::uint64_t used = 0;
   };
   // Above `keep` sets, drops the least recently used one that is built (a
@@ -213,7 +231,7 @@ class FreeFieldModels {
     if (slots_.size() <= keep_) return;
     auto oldest = slots_.end();
     for (auto it = slots_.begin(); it != slots_.end(); ++it) {
-      if (it->second->future.wait_for(std::chrono::seconds(0)) != std::future_status::ready) continue;
+      if (!it->second->model.ready()) continue;
       if (oldest == slots_.end() || it->second->used < oldest->second->used) oldest = it;
     }
     if (oldest != slots_.end()) slots_.erase(oldest);
@@ -243,58 +261,40 @@ class PointCache {
   PointCache(const Plan& plan, std::size_t keep) : plan_(plan), keep_(std::max<std::size_t>(keep, 1)) {}
   /// The study of a configuration at a point (parsed once while held).
   std::shared_ptr<const Study> study(std::size_t configuration, std::size_t point) {
-    return slot(configuration, point)->study.get();
+    return study_of(*slot(configuration, point), configuration, point);
   }
   /// The point models of case `i`'s point.
   std::shared_ptr<const PointModels> models(std::size_t i) {
-    const auto s = slot(plan_.cases[i].configuration, plan_.cases[i].point);
-    std::call_once(s->built, [&] {
-      try {
-        auto m = std::make_shared<PointModels>();
-        m->study = *s->study.get();
-        m->problem = std::make_shared<const coupled::Problem>(study::problem_models_of(m->study));
-        if (m->study.soil && !m->study.soil->receivers_m.empty()) m->site = study::site_of(m->study);
-        s->models.set_value(std::move(m));
-      } catch (...) {
-        s->models.set_exception(std::current_exception());
-      }
+    const std::size_t ci = plan_.cases[i].configuration, pi = plan_.cases[i].point;
+    const auto s = slot(ci, pi);
+    const auto st = study_of(*s, ci, pi);
+    return s->models.get([&] {
+      auto m = std::make_shared<PointModels>();
+      m->study = *st;
+      m->problem = std::make_shared<const coupled::Problem>(study::problem_models_of(m->study));
+      if (m->study.soil && !m->study.soil->receivers_m.empty()) m->site = study::site_of(m->study);
+      return std::shared_ptr<const PointModels>(std::move(m));
     });
-    return s->models_future.get();
   }
 
  private:
   struct Slot {
-    std::shared_future<std::shared_ptr<const Study>> study;
-    std::once_flag built;
-    std::promise<std::shared_ptr<const PointModels>> models;
-    std::shared_future<std::shared_ptr<const PointModels>> models_future{models.get_future().share()};
+    Once<std::shared_ptr<const Study>> study;
+    Once<std::shared_ptr<const PointModels>> models;
     std::uint64_t used = 0;
   };
+  std::shared_ptr<const Study> study_of(Slot& s, std::size_t ci, std::size_t pi) {
+    return s.study.get([&] { return std::make_shared<const Study>(plan_.point_study(ci, pi)); });
+  }
   std::shared_ptr<Slot> slot(std::size_t ci, std::size_t pi) {
     const std::size_t key = ci * plan_.points.size() + pi;
-    std::shared_ptr<Slot> s;
-    std::promise<std::shared_ptr<const Study>> load;
-    bool first = false;
-    {
-      std::lock_guard lock(m_);
-      auto& held = held_[key];
-      if (!held) {
-        held = std::make_shared<Slot>();
-        held->study = load.get_future().share();
-        first = true;
-      }
-      held->used = ++clock_;
-      s = held;
-      while (held_.size() > keep_)
-        held_.erase(std::min_element(held_.begin(), held_.end(), [](const auto& a, const auto& b) { return a.second->used < b.second->used; }));
-    }
-    if (first) {
-      try {
-        load.set_value(std::make_shared<const Study>(plan_.point_study(ci, pi)));
-      } catch (...) {
-        load.set_exception(std::current_exception());
-      }
-    }
+    std::lock_guard lock(m_);
+    auto& held = held_[key];
+    if (!held) held = std::make_shared<Slot>();
+    held->used = ++clock_;
+    std::shared_ptr<Slot> s = held;
+    while (held_.size() > keep_)
+      held_.erase(std::min_element(held_.begin(), held_.end(), [](const auto& a, const auto& b) { return a.second->used < b.second->used; }));
     return s;
   }
   const Plan& plan_;
@@ -312,32 +312,20 @@ class MeasuredProfiles {
     if (!read_) read_ = [](const fs::path& f) { return irregularity::measured_profile(f); };
   }
   irregularity::RailProfile get(const fs::path& file) {
-    std::shared_ptr<Slot> s;
+    std::shared_ptr<Once<irregularity::RailProfile>> s;
     {
       std::lock_guard lock(m_);
       auto& slot = slots_[file];
-      if (!slot) slot = std::make_shared<Slot>();
+      if (!slot) slot = std::make_shared<Once<irregularity::RailProfile>>();
       s = slot;
     }
-    std::call_once(s->once, [&] {
-      try {
-        s->value.set_value(read_(file));
-      } catch (...) {
-        s->value.set_exception(std::current_exception());
-      }
-    });
-    return s->future.get();
+    return s->get([&] { return read_(file); });
   }
 
  private:
-  struct Slot {
-    std::once_flag once;
-    std::promise<irregularity::RailProfile> value;
-    std::shared_future<irregularity::RailProfile> future{value.get_future().share()};
-  };
   irregularity::MeasuredProfileReader read_;
   std::mutex m_;
-  std::map<fs::path, std::shared_ptr<Slot>> slots_;
+  std::map<fs::path, std::shared_ptr<Once<irregularity::RailProfile>>> slots_;
 };
 
 // Simulation, free field and analysis of case `i`, its files in `dir`: the
