@@ -90,3 +90,30 @@ TEST_CASE("decoupling check: a study it cannot check gets a row saying why, and 
   CHECK(md.str().find("not checked: ") != std::string::npos);
   CHECK(md.str().find("soil.receivers") != std::string::npos);
 }
+
+TEST_CASE("decoupling rows: configurations with the same 2.5-D model share one check, with the rows each would get alone", "[slow][study_campaign]") {
+  // A, B and C differ in [foundation] and the vehicle model, which the 2.5-D
+  // check does not read beside a [soil]; a fourth at 250 km/h must get its own.
+  campaign::Plan plan;
+  std::map<std::size_t, Study> studies;
+  const std::vector<std::pair<std::string, std::vector<std::string>>> configs = {
+      {"A", {}}, {"B", {}}, {"C", {}}, {"C", {"vehicle.speed_kmh=250"}}};
+  for (std::size_t i = 0; i < configs.size(); ++i) {
+    plan.configurations.emplace_back().name = configs[i].first + std::to_string(i);
+    studies.emplace(i, load_study(kSource / ("examples/thalys-mevergnies/" + configs[i].first + ".toml"), configs[i].second));
+  }
+  std::ostringstream together;
+  campaign::decoupling_rows(together, plan, studies, {});
+  std::string alone;
+  for (const auto& [i, s] : studies) {
+    std::map<std::size_t, Study> one;
+    one.emplace(i, s);
+    std::ostringstream md;
+    campaign::decoupling_rows(md, plan, one, {});
+    alone += md.str();
+  }
+  CHECK(together.str() == alone);
+  // And the fourth row is another check: its speed ratio differs.
+  CHECK(alone.find("v/c_R = 0.5103") != std::string::npos);
+  CHECK(alone.find("(250 /") != std::string::npos);
+}

@@ -23,9 +23,11 @@ constexpr double kPi = std::numbers::pi;
 
 }  // namespace
 
-HypothesisCheck check_decoupling(const Study& study, const HypothesisOptions& o) {
+namespace {
+
+// The check of a moving-load setup (moving_load_setup(study) of `study`).
+HypothesisCheck check_setup(propagation::MovingLoadSetup setup, const Study& study, const HypothesisOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
-  auto setup = propagation::moving_load_setup(study);
   if (setup.model.soil.empty() || setup.options.receivers_m.empty())
     throw InputError(study.soil ? study.soil->where : SourceLocation{study.file().string(), 0, 0}, "soil.receivers",
                      "the decoupling check needs a [soil] with receivers");
@@ -82,8 +84,37 @@ HypothesisCheck check_decoupling(const Study& study, const HypothesisOptions& o)
   return r;
 }
 
+// The check of each study, each distinct moving-load model computed once:
+// the check reads only the track, soil, axles and options of the 2.5-D model
+// (not [foundation] when there is a [soil], nor the vehicle model beyond its
+// static axle loads), so configurations that differ elsewhere (the paper's
+// A, B and C) share it. An error is the study's own.
+class DecouplingChecks {
+ public:
+  explicit DecouplingChecks(const HypothesisOptions& o) : o_(o) {}
+  HypothesisCheck operator()(const Study& study) {
+    auto setup = propagation::moving_load_setup(study);
+    for (const auto& [input, check] : done_)
+      if (input.model == setup.model && input.axles == setup.axles && input.options == setup.options) return check;
+    HypothesisCheck c = check_setup(setup, study, o_);
+    done_.emplace_back(std::move(setup), c);
+    return c;
+  }
+
+ private:
+  HypothesisOptions o_;
+  std::vector<std::pair<propagation::MovingLoadSetup, HypothesisCheck>> done_;
+};
+
+}  // namespace
+
+HypothesisCheck check_decoupling(const Study& study, const HypothesisOptions& o) {
+  return check_setup(propagation::moving_load_setup(study), study, o);
+}
+
 void decoupling_rows(std::ostream& md, const Plan& plan, const std::map<std::size_t, Study>& studies,
                      const std::function<void(const std::string&)>& warn, const HypothesisOptions& o) {
+  DecouplingChecks check(o);
   for (const auto& [i, s] : studies) {
     const Study* study = &s;
     const std::string& name = plan.configurations.at(i).name;
@@ -94,7 +125,7 @@ void decoupling_rows(std::ostream& md, const Plan& plan, const std::map<std::siz
        << report_number(o.threshold_percent) << " % | ";
     std::string verdict = "–";
     try {
-      const auto c = check_decoupling(*study, o);
+      const auto c = check(*study);
       md << "v/c_R = " << report_number(c.speed_ratio()) << " (" << report_number(c.speed_m_s * 3.6) << " / "
          << report_number(c.rayleigh_speed_m_s * 3.6) << " km/h); PPV coupled / decoupled:";
       for (std::size_t j = 0; j < c.receivers_m.size(); ++j)

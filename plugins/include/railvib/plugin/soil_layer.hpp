@@ -22,6 +22,7 @@ struct Layer {
   [[nodiscard]] double pressure_speed_m_s() const {
     return std::sqrt(2 * shear_modulus_pa() * (1 - nu) / (1 - 2 * nu) / rho_kg_m3);
   }
+  bool operator==(const Layer&) const = default;
 };
 
 }  // namespace railvib::soil

@@ -23,6 +23,7 @@ namespace railvib::propagation {
 struct AxleLoad {
   double position_m = 0;
   double load_n = 0;
+  bool operator==(const AxleLoad&) const = default;
 };
 
 /// The wavenumber grid and the passage.
@@ -44,6 +45,7 @@ struct MovingLoadOptions {
   /// from the track centre line (needs a soil).
   std::vector<double> receivers_m;
   int threads = 0;  ///< ≤ 0: hardware concurrency
+  bool operator==(const MovingLoadOptions&) const = default;
 };
 
 /// The grid a passage is computed on.

@@ -39,6 +39,7 @@ struct TrackLine {
   double sleeper_mass_kg_m = 150 / 0.6;                ///< m_s / d
   double ballast_stiffness_n_m2 = 47e6 / 0.6;          ///< k_b / d
   double ballast_damping_ns_m2 = 72e3 / 0.6;           ///< c_b / d
+  bool operator==(const TrackLine&) const = default;
 
   /// Throws InputError naming the field: stiffnesses and the rail's mass > 0,
   /// damping and sleeper mass ≥ 0, all finite.
@@ -52,6 +53,7 @@ struct WinklerBed {
   double stiffness_n_m2 = 0;  ///< k_f / d
   double damping_ns_m2 = 0;   ///< c_f / d
   double mass_kg_m2 = 0;      ///< m_f / d (moves with the bed)
+  bool operator==(const WinklerBed&) const = default;
 };
 
 /// What the strip's displacement means: uniform traction over the width,
@@ -70,6 +72,7 @@ struct TrackSoilModel {
   StripCondition strip = StripCondition::mean;
   /// Relative accuracy of the k_y integrals (adaptive Gauss–Kronrod).
   double tolerance = 1e-5;
+  bool operator==(const TrackSoilModel&) const = default;
 
   /// Throws InputError naming the field ("TrackSoilModel.strip_width_m").
   void validate() const;
