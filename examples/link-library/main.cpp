@@ -25,9 +25,9 @@ int main() try {
       rv::vehicle::build_vehicle_model(rv::vehicle::thalys_composition(), rv::vehicle::ModelKind::C, {.speed_m_s = 300 / 3.6}));
   problem.hertz_constant_n_m1_5 = 1e11;
   const rv::coupled::Options options{.dt_s = 2e-4, .output_dt_s = 1e-3};
-  const rv::coupled::Passage passage = rv::coupled::passage(problem, options);
+  const rv::coupled::ProfileRange range = rv::coupled::profile_range(problem, options);  // the wheels' travel ± 1 m
   const rv::irregularity::IrregularityConfig fra{.kind = rv::irregularity::IrregularityConfig::Kind::fra, .fra_class = 6};
-  problem.profile = rv::irregularity::make_rail_profile(fra, passage.x_begin_m - 1, passage.x_end_m + 1);
+  problem.profile = rv::irregularity::make_rail_profile(fra, range.x_begin_m, range.x_end_m);
 
   const auto newmark = plugins.make_integrator("newmark", rv::Parameters("simulation.newmark", {}));
   const rv::coupled::SimulationResult run = rv::coupled::simulate(problem, *newmark, options);
