@@ -6,8 +6,8 @@
 // over any study key. read_plan() expands it into cases and loads and checks
 // every configuration's study at every sweep point up front, so that a bad
 // file fails before anything runs or is written, at the campaign file's key;
-// it keeps none of them (a case loads its study again when it runs), so a
-// plan's memory is a few dozen bytes per case.
+// it keeps none of them (run_plan parses a point's study again once, when
+// its first case runs), so a plan's memory is a few dozen bytes per case.
 //
 //   format = 1
 //   title = "…"

@@ -18,7 +18,12 @@
 // case, so they are the same, bit for bit, for any thread or rank count and
 // any completion order. The soil transfer functions (the free field's costly
 // part) are built once per distinct site and record shape in each process
-// and shared by every case of it there.
+// and shared by every case of it there; likewise each configuration × sweep
+// point's study is parsed and its models (track on its foundation, vehicle,
+// site; study/builders.hpp) are built once per process, each case adding
+// only its rail sample, with the same numbers as a case built alone. Each
+// point's folder gets the configuration's effective study.toml and a
+// run.json (issue 23).
 //
 // A case that throws railvib::Error is recorded as failed with its reason
 // (CaseResult::ok, error) and the others go on.
