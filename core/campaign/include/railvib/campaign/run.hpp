@@ -18,7 +18,12 @@
 // case, so they are the same, bit for bit, for any thread or rank count and
 // any completion order. The soil transfer functions (the free field's costly
 // part) are built once per distinct site and record shape in each process
-// and shared by every case of it there.
+// and shared by every case of it there; likewise each configuration × sweep
+// point's study is parsed and its models (track on its foundation, vehicle,
+// site; study/builders.hpp) are built once per process, each case adding
+// only its rail sample, with the same numbers as a case built alone. Each
+// point's folder gets the configuration's effective study.toml and a
+// run.json (issue 23).
 //
 // A case that throws railvib::Error is recorded as failed with its reason
 // (CaseResult::ok, error) and the others go on.
@@ -31,6 +36,7 @@
 #include <railvib/campaign/plan.hpp>
 #include <railvib/campaign/train_geometry.hpp>
 #include <railvib/io/run_output.hpp>
+#include <railvib/irregularity/irregularity_config.hpp>
 #include <railvib/soil/free_field.hpp>
 #include <railvib/track/receptance.hpp>
 
@@ -80,6 +86,10 @@ struct RunOptions {
   /// File format of each run's time series (ground_forces, central_force,
   /// contact_forces, ground_velocity); `railvib study --format`.
   io::SeriesFormat series_format = io::SeriesFormat::csv;
+  /// Reads a measured rail profile (irregularity kind "profile"); each file
+  /// is read once per process and shared by its cases. Empty:
+  /// irregularity::measured_profile().
+  irregularity::MeasuredProfileReader read_measured_profile{};
 };
 
 /// The per-case numbers the statistics and the report use.
