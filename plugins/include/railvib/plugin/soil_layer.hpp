@@ -22,7 +22,7 @@ struct SoilLayer {
   [[nodiscard]] double pressure_speed_m_s() const {
     return std::sqrt(2 * shear_modulus_pa() * (1 - nu) / (1 - 2 * nu) / rho_kg_m3);
   }
-  bool operator==(const Layer&) const = default;
+  bool operator==(const SoilLayer&) const = default;
 };
 
 }  // namespace railvib::sdk
