@@ -1,0 +1,78 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+// Moving axle loads of varying amplitude on the infinite track of
+// soil/track_soil.hpp: the frequency half of the time/frequency hybrid
+// (docs/moving-load.md, "Dynamic axle loads"; Sheng et al. 2004, JSV 272;
+// Lombaert & Degrande 2009, JSV 319).
+//
+// Axle a sits at x_a(t) = ξ_a − c + v t (c: the grid's clearance, so the
+// leading axle is c before the observation section x = 0 at t = 0) and
+// carries g_a(t) = P_a + d_a(t). Over the passage T = L/v (the period of the
+// wavenumber grid), g_a(t) = Σ_p ĝ_ap e^{iω̃_p t}, ω̃_p = 2πp/T, and
+//   u(0, t) = Σ_p e^{iω̃_p t} W_p(c − v t),
+//   W_p(ξ) = (1/2π) ∫ H(k, ω̃_p + k v) Σ_a ĝ_ap e^{ikξ_a} e^{−ikξ} dk:
+// each harmonic is a moving-load field on its own line ω = ω̃_p + kv of the
+// (k, ω) plane; p = 0 is moving_load.hpp's quasi-static route. The p = 0
+// line is solved exactly; for p ≥ 1 the transfer H(|k|, |ω|) is tabulated
+// on the grid's wavenumbers at ω_q = q Δω and interpolated in ω (cubic
+// Lagrange, H(k, −ω) = conj H(k, ω)), so the cost is one table cell per
+// (k_m, ω_q) that some significant harmonic's line comes near, instead of
+// one transfer per (k_m, p).
+#include <cstddef>
+#include <vector>
+
+#include <railvib/soil/moving_load.hpp>
+
+namespace railvib::propagation {
+
+/// The varying part d_a(t) of one axle's load [N, downward], added to its
+/// AxleLoad::load_n: samples force_n[i] at t = t0_s + i·dt_s in passage
+/// time (t = 0 as in moving_load_response), 0 outside the record. The record
+/// lies within the passage [0, T], T = L/v; it should start and end at 0
+/// (a jump is a broadband load).
+struct AxleLoadHistory {
+  double t0_s = 0;
+  double dt_s = 0;
+  std::vector<double> force_n;
+};
+
+struct DynamicLoadOptions {
+  /// Δf of the transfer's frequency table [Hz] at each wavenumber (the
+  /// harmonics' lines are interpolated from it). 0.5 Hz resolves the phase
+  /// of a receiver's response (one turn per c_R / y Hz, 6.5 Hz at 25 m on the
+  /// Mévergnies top layer) and the track's own resonances.
+  double table_step_hz = 0.5;
+  /// Harmonics ω̃_p > 0 whose largest |ĝ_ap| is below this fraction of the
+  /// largest coefficient (the mean loads included) are left out: their
+  /// lines are neither tabulated nor summed.
+  double significance = 1e-9;
+};
+
+struct DynamicMovingLoadResponse {
+  MovingLoadResponse passage;        ///< the time series, as moving_load_response
+  std::size_t harmonics = 0;         ///< ω̃_p > 0 solved (significant, below f_max)
+  std::size_t table_cells = 0;       ///< transfers tabulated for p ≥ 1
+  double harmonic_step_hz = 0;       ///< 1/T
+};
+
+/// The grid for dynamic loads: wavenumber_grid's rules, and k_max reaching
+/// (2π f_max + 2π f_max)/v, where a harmonic up to f_max seen from the
+/// moving axle lands on an output frequency up to f_max (twice the
+/// quasi-static count). Throws InputError as wavenumber_grid.
+[[nodiscard]] WavenumberGrid dynamic_wavenumber_grid(const soil::TrackSoilModel& model,
+                                                     const std::vector<AxleLoad>& axles,
+                                                     const MovingLoadOptions& options);
+
+/// One passage under axle loads P_a + d_a(t). `histories` is empty (the
+/// quasi-static passage on the dynamic grid) or one per axle. The loads are
+/// low-passed like the outputs (cosine taper over [0.9, 1] f_max on ω̃).
+/// Throws InputError naming the field ("AxleLoadHistory.dt_s", ".t0_s",
+/// ".force_n", "DynamicLoadOptions.table_step_hz", "histories" count) and
+/// those of dynamic_wavenumber_grid.
+[[nodiscard]] DynamicMovingLoadResponse dynamic_moving_load_response(const soil::TrackSoilModel& model,
+                                                                     const std::vector<AxleLoad>& axles,
+                                                                     const std::vector<AxleLoadHistory>& histories,
+                                                                     const MovingLoadOptions& options,
+                                                                     const DynamicLoadOptions& dynamic = {});
+
+}  // namespace railvib::propagation

@@ -1,0 +1,212 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Moving loads of varying amplitude (soil/dynamic_moving_load.hpp) against
+// independent references: the quasi-static route of moving_load.hpp for a
+// constant record (a second implementation of the p = 0 line), the
+// closed-form receptance of a beam on a damped Winkler bed for a slow
+// harmonic load, and, at speed, the moving harmonic load's steady response
+// under the load, (1/2π) ∫ H(k, Ω + kv) dk, integrated by Boost's
+// Gauss–Kronrod (the Doppler-shifted frequencies Ω + kv of every wavenumber).
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <complex>
+#include <numbers>
+
+#include <boost/math/quadrature/gauss_kronrod.hpp>
+
+#include <railvib/soil/dynamic_moving_load.hpp>
+
+#include "support/input_errors.hpp"
+
+using namespace railvib;
+using namespace railvib::propagation;
+using Complex = std::complex<double>;
+constexpr double kPi = std::numbers::pi;
+
+namespace {
+
+double max_abs(const std::vector<double>& x) {
+  double m = 0;
+  for (double u : x) m = std::max(m, std::abs(u));
+  return m;
+}
+
+double max_diff(const std::vector<double>& a, const std::vector<double>& b) {
+  REQUIRE(a.size() == b.size());
+  double m = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) m = std::max(m, std::abs(a[i] - b[i]));
+  return m;
+}
+
+// A rail (2EI, 2ρA of two UIC60) on a damped bed k + iωc: the pads made
+// rigid (1e14 N/m², 1e-6 of the bed's compliance) and no sleeper mass, so
+// the chain of track_soil.hpp is the Euler–Bernoulli beam on a Winkler bed.
+soil::TrackSoilModel beam_on_bed() {
+  soil::TrackSoilModel m;
+  m.track.pad_stiffness_n_m2 = 1e14;
+  m.track.pad_damping_ns_m2 = 0;
+  m.track.sleeper_mass_kg_m = 0;
+  m.track.ballast_stiffness_n_m2 = 7.8e7;
+  m.track.ballast_damping_ns_m2 = 1.2e5;
+  m.bed.rigid = true;
+  return m;
+}
+
+Complex bed_stiffness(const soil::TrackLine& t, double w) {
+  const Complex kp = t.pad_stiffness_n_m2, kb(t.ballast_stiffness_n_m2, w * t.ballast_damping_ns_m2);
+  return kp * kb / (kp + kb);
+}
+
+Complex beam_receptance_k(const soil::TrackLine& t, double k, double w) {
+  return 1.0 / (t.bending_stiffness_nm2 * k * k * k * k - t.rail_mass_kg_m * w * w + bed_stiffness(t, w));
+}
+
+// (1/2π) ∫ dk/(EI k⁴ + z) = 1/(2√2 EI a³), a = (z/EI)^{1/4} (principal
+// root: the residue result for a > 0 continued to Im z > 0).
+Complex beam_receptance(const soil::TrackLine& t, double w) {
+  const double EI = t.bending_stiffness_nm2;
+  const Complex a = std::pow((bed_stiffness(t, w) - t.rail_mass_kg_m * w * w) / EI, 0.25);
+  return 1.0 / (2 * std::sqrt(2.0) * EI * a * a * a);
+}
+
+// The rail's complex response under one axle carrying P cos Ωt and
+// P sin Ωt (two real runs): u_c + i u_s = P e^{iΩt} W(c − vt).
+Complex harmonic_response_under_load(const soil::TrackSoilModel& model, double v, double f_max, double L,
+                                     double f_load, std::size_t samples) {
+  MovingLoadOptions o;
+  o.speed_m_s = v;
+  o.f_max_hz = f_max;
+  o.window_m = L;
+  o.clearance_m = L / 2;
+  const double T = L / v, W = 2 * kPi * f_load, P = 1e5;
+  const std::vector<AxleLoad> axle{{0.0, 0.0}};
+  auto run = [&](double phase) {
+    AxleLoadHistory h;
+    h.dt_s = T / static_cast<double>(samples);
+    for (std::size_t i = 0; i < samples; ++i) h.force_n.push_back(P * std::cos(W * static_cast<double>(i) * h.dt_s - phase));
+    return dynamic_moving_load_response(model, axle, {h}, o);
+  };
+  const auto c = run(0), s = run(kPi / 2);
+  CHECK(c.harmonics == 1);  // one line: a harmonic on the grid T·f = integer
+  const auto& g = c.passage.grid;
+  const auto j = static_cast<std::size_t>(std::llround(g.clearance_m / (g.window_m / static_cast<double>(g.count))));
+  const double t = c.passage.time_s[j];
+  REQUIRE(t == Approx(L / 2 / v));
+  return Complex(c.passage.rail_displacement_m[j], s.passage.rail_displacement_m[j]) * std::polar(1.0, -W * t) / P;
+}
+
+}  // namespace
+
+TEST_CASE("dynamic moving loads: a constant record reproduces the quasi-static passage on a soil",
+          "[fast][moving_load]") {
+  soil::TrackSoilModel model;
+  model.soil = {soil::Layer{0, 100e6, 0.3, 1800, 0.025}};
+  const std::vector<AxleLoad> axles{{0.0, 1e5}, {-3.0, 8e4}};
+  MovingLoadOptions o;
+  o.speed_m_s = 80;
+  o.f_max_hz = 30;
+  o.receivers_m = {10.0};
+  const WavenumberGrid g = dynamic_wavenumber_grid(model, axles, o);
+  o.wavenumbers = g.count;
+  o.window_m = g.window_m;
+  o.clearance_m = g.clearance_m;
+  const auto quasi = moving_load_response(model, axles, o);
+
+  // The same loads given as records over the whole passage, static loads 0.
+  const double T = g.window_m / o.speed_m_s;
+  std::vector<AxleLoad> zero = axles;
+  std::vector<AxleLoadHistory> records;
+  for (auto& a : zero) {
+    AxleLoadHistory h;
+    h.dt_s = T / 1000;
+    h.force_n.assign(1000, a.load_n);
+    records.push_back(h);
+    a.load_n = 0;
+  }
+  const auto dyn = dynamic_moving_load_response(model, zero, records, o);
+  CHECK(dyn.harmonics == 0);  // a constant has no harmonic above round-off
+  // Two implementations of the same sums: round-off only.
+  CHECK(max_diff(dyn.passage.rail_displacement_m, quasi.rail_displacement_m) <= 1e-9 * max_abs(quasi.rail_displacement_m));
+  CHECK(max_diff(dyn.passage.ground_displacement_m[0], quasi.ground_displacement_m[0]) <=
+        1e-9 * max_abs(quasi.ground_displacement_m[0]));
+  CHECK(max_diff(dyn.passage.ground_velocity_m_s[0], quasi.ground_velocity_m_s[0]) <=
+        1e-9 * max_abs(quasi.ground_velocity_m_s[0]));
+  CHECK(dyn.passage.time_s.size() == quasi.time_s.size());
+}
+
+TEST_CASE("dynamic moving loads: a slow harmonic load gives the beam-on-Winkler receptance", "[fast][moving_load]") {
+  const auto model = beam_on_bed();
+  const double f = 10;
+  const Complex u = harmonic_response_under_load(model, 2.0, 40, 64, f, 4096);
+  const Complex ref = beam_receptance(model.track, 2 * kPi * f);
+  INFO("u " << u << " closed form " << ref);
+  // 2e-4: the wavenumbers past the rail's k^-4 skip rule (k_c ≈ 29 rad/m)
+  // carry ∫_{k_c}^∞ dk/(π 2EI k⁴) ≈ 5e-5 of |H|; the O((kv/Ω)²) speed
+  // effect at 2 m/s (1e-5), the cubic ω interpolation of a response whose
+  // damping width is 1200 rad/s against a 3.1 rad/s step, and the
+  // periodic images 32 m away (e^{-35}) are smaller.
+  CHECK(std::abs(u - ref) <= 2e-4 * std::abs(ref));
+}
+
+TEST_CASE("dynamic moving loads: a harmonic load at speed sees every wavenumber at its Doppler frequency",
+          "[fast][moving_load]") {
+  const auto model = beam_on_bed();
+  const double f = 10, v = 400, W = 2 * kPi * f;
+  const Complex u = harmonic_response_under_load(model, v, 2100, 120, f, 2048);
+  using GK = boost::math::quadrature::gauss_kronrod<double, 61>;
+  const double inf = std::numeric_limits<double>::infinity();
+  auto part = [&](bool imag) {
+    return GK::integrate([&](double k) {
+      const Complex h = beam_receptance_k(model.track, k, W + k * v);
+      return imag ? h.imag() : h.real();
+    }, -inf, inf, 15, 1e-12);
+  };
+  const Complex ref = Complex(part(false), part(true)) / (2 * kPi);
+  const Complex standing = beam_receptance(model.track, W);
+  INFO("u " << u << " moving-load integral " << ref << " standing load " << standing);
+  // The speed matters here (half the beam's critical speed, 795 m/s: the
+  // response moves by more than 10 times the tolerance, so the check tells a
+  // moving harmonic from a standing one) ...
+  CHECK(std::abs(ref - standing) > 10 * 2e-4 * std::abs(standing));
+  // ... and 2e-4 as above (the k^-4 skip rule); the outputs' low pass does
+  // not enter: f_max = 2100 Hz puts 0.9 f_max above Ω + k_c v (1860 Hz).
+  CHECK(std::abs(u - ref) <= 2e-4 * std::abs(ref));
+}
+
+TEST_CASE("dynamic moving loads: bad records and options name the field", "[fast][moving_load]") {
+  const auto model = beam_on_bed();
+  const std::vector<AxleLoad> axle{{0.0, 1e5}};
+  MovingLoadOptions o;
+  o.speed_m_s = 50;
+  o.f_max_hz = 20;
+  o.window_m = 100;
+  o.clearance_m = 40;
+  const double T = o.window_m / o.speed_m_s;
+  AxleLoadHistory h;
+  h.dt_s = 1e-2;
+  h.force_n.assign(static_cast<std::size_t>(T / h.dt_s) + 10, 1.0);  // longer than the passage
+  using testing::input_error_key;
+  CHECK(input_error_key([&] { (void)dynamic_moving_load_response(model, axle, {h}, o); }) == "AxleLoadHistory.t0_s");
+  h.force_n.assign(10, 1.0);
+  h.t0_s = -1;
+  CHECK(input_error_key([&] { (void)dynamic_moving_load_response(model, axle, {h}, o); }) == "AxleLoadHistory.t0_s");
+  h.t0_s = 0;
+  h.dt_s = 0;
+  CHECK(input_error_key([&] { (void)dynamic_moving_load_response(model, axle, {h}, o); }) == "AxleLoadHistory.dt_s");
+  h.dt_s = 1e-2;
+  h.force_n[3] = std::nan("");
+  CHECK(input_error_key([&] { (void)dynamic_moving_load_response(model, axle, {h}, o); }) == "AxleLoadHistory.force_n");
+  h.force_n[3] = 0;
+  CHECK(input_error_key([&] { (void)dynamic_moving_load_response(model, axle, {h, h}, o); }) ==
+        "dynamic_moving_load_response.histories");
+  DynamicLoadOptions d;
+  d.table_step_hz = 0;
+  CHECK(input_error_key([&] { (void)dynamic_moving_load_response(model, axle, {h}, o, d); }) ==
+        "DynamicLoadOptions.table_step_hz");
+  // Enough wavenumbers for the quasi-static rule, too few for dynamic loads.
+  const auto quasi = wavenumber_grid(model, axle, o);
+  o.wavenumbers = quasi.count;
+  CHECK(input_error_key([&] { (void)wavenumber_grid(model, axle, o); }) == "(no error)");
+  CHECK(input_error_key([&] { (void)dynamic_moving_load_response(model, axle, {h}, o); }) ==
+        "MovingLoadOptions.wavenumbers");
+}
