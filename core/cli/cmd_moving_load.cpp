@@ -14,6 +14,7 @@
 #include <railvib/io/csv.hpp>
 #include <railvib/io/gnuplot.hpp>
 #include <railvib/io/output_dir.hpp>
+#include <railvib/study/dynamic_moving_load_study.hpp>
 #include <railvib/study/moving_load_study.hpp>
 #include <railvib/study/study.hpp>
 
@@ -75,7 +76,9 @@ int run_moving_load(int argc, char** argv) {
              "rail_displacement.csv (time_s, displacement_m; positive down), ground_velocity.csv\n"
              "(time_s, receiver_<d>m; m/s, upward) and metrics.csv (receiver_m, ppv_m_s, kb_fmax);\n"
              "with --speeds-kmh, critical_speed.csv (speed_kmh, rail_displacement_max_m,\n"
-             "ppv_<d>m_m_s...) and critical_speed.png with the top layer's Rayleigh speed marked.",
+             "ppv_<d>m_m_s...) and critical_speed.png with the top layer's Rayleigh speed marked.\n"
+             "With [moving_load] dynamic = true, first runs the study's simulation (as `simulate`)\n"
+             "and applies its wheel-rail contact forces as moving loads of varying amplitude.",
              options, positional)) {
     return 0;
   }
@@ -91,6 +94,8 @@ int run_moving_load(int argc, char** argv) {
             << (setup.rayleigh_speed_m_s > 0 ? ", top-layer Rayleigh speed " + io::format_number(setup.rayleigh_speed_m_s * 3.6) + " km/h" : "")
             << "\n";
 
+  if (!speeds.empty() && setup.dynamic)
+    throw po::error("--speeds-kmh takes the quasi-static loads only: [moving_load] dynamic = true runs one passage at the simulation's speed");
   if (!speeds.empty()) {
     std::vector<double> v;
     for (double s : speeds) {
@@ -118,7 +123,20 @@ int run_moving_load(int argc, char** argv) {
     return 0;
   }
 
-  const auto r = propagation::moving_load_response(setup.model, setup.axles, setup.options);
+  propagation::MovingLoadResponse r;
+  if (setup.dynamic) {
+    const auto loads = propagation::simulated_axle_loads(study, setup);
+    std::cout << "  simulation: " << loads.samples << " samples; dynamic loads over +-" << loads.stretch_half_m
+              << " m of the flexible track (taper " << loads.taper_m << " m), mean " << loads.mean_dynamic_n / 1e3 << " kN, rms " << loads.rms_dynamic_n / 1e3
+              << " kN, in " << seconds() << " s\n";
+    auto d = propagation::dynamic_moving_load_response(setup.model, setup.axles, loads.histories, setup.options,
+                                                       setup.dynamic_options);
+    std::cout << "  " << d.harmonics << " load harmonics (step " << d.harmonic_step_hz << " Hz), " << d.table_cells
+              << " transfers tabulated (step " << setup.dynamic_options.table_step_hz << " Hz)\n";
+    r = std::move(d.passage);
+  } else {
+    r = propagation::moving_load_response(setup.model, setup.axles, setup.options);
+  }
   io::OutputDir out(args.output);
   io::CsvWriter rail(out.file("rail_displacement.csv"), {"time_s", "displacement_m"});
   for (std::size_t i = 0; i < r.time_s.size(); ++i) rail.row({r.time_s[i], r.rail_displacement_m[i]});

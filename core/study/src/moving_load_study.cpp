@@ -93,11 +93,13 @@ MovingLoadSetup moving_load_setup(const Study& study) {
     for (const auto& a : s.axles) lead = std::max(lead, a.position_m);
     for (auto& a : s.axles) a.position_m -= lead;
   }
+  s.dynamic = ml.dynamic;
+  s.dynamic_options.table_step_hz = ml.dynamic_step_hz;
   s.model.validate();
   // The study's keys for the options wavenumber_grid checks.
   const SourceLocation at = study.moving_load ? study.moving_load->where : study.document->root().where();
   try {
-    (void)wavenumber_grid(s.model, s.axles, s.options);
+    (void)(s.dynamic ? dynamic_wavenumber_grid(s.model, s.axles, s.options) : wavenumber_grid(s.model, s.axles, s.options));
   } catch (const InputError& e) {
     if (!e.where().empty()) throw;
     const std::string& k = e.key();

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include <railvib/study/moving_load_config.hpp>
 
+#include <cmath>
+
 #include <railvib/core/checks.hpp>
 #include <railvib/study/document.hpp>
 
@@ -21,6 +23,8 @@ void MovingLoadConfig::validate() const {
     throw InputError("MovingLoadConfig.strip", "must be \"mean\" or \"centre\" (got \"" + strip + "\")");
   if (!(tolerance > 0 && tolerance < 0.1))
     throw InputError("MovingLoadConfig.tolerance", "must be in (0, 0.1) (got " + checks::show(tolerance) + ")");
+  if (!(dynamic_step_hz > 0) || !std::isfinite(dynamic_step_hz))
+    throw InputError("MovingLoadConfig.dynamic_step_hz", "must be > 0 Hz (got " + checks::show(dynamic_step_hz) + ")");
 }
 
 namespace {
@@ -34,13 +38,14 @@ const detail::FieldKeys kMovingLoadKeys{"MovingLoadConfig",
                                          {"strip", "strip"},
                                          {"tolerance", "tolerance"},
                                          {"axles_file", "axles"},
-                                         {"dynamic", "dynamic"}}};
+                                         {"dynamic", "dynamic"},
+                                         {"dynamic_step_hz", "dynamic_step"}}};
 
 }  // namespace
 
 const KeySchema& moving_load_keys() {
   static const KeySchema k{
-      {{"", {"speed_kmh", "f_max", "wavenumbers", "window", "clearance", "strip", "tolerance", "axles", "dynamic"}}}};
+      {{"", {"speed_kmh", "f_max", "wavenumbers", "window", "clearance", "strip", "tolerance", "axles", "dynamic", "dynamic_step"}}}};
   return k;
 }
 
@@ -64,8 +69,7 @@ MovingLoadConfig read_moving_load(const Table& t, const Document& doc) {
   c.tolerance = t.number_or("tolerance", c.tolerance);
   if (t.has("axles")) c.axles_file = doc.resolve(t.string("axles"));
   c.dynamic = t.boolean_or("dynamic", false);
-  if (c.dynamic)
-    t.fail("dynamic", "dynamic contact forces from a `simulate` run as moving loads are not available yet: only the quasi-static axle loads (dynamic = false)");
+  c.dynamic_step_hz = t.number_or("dynamic_step", c.dynamic_step_hz);
   t.finish();
   detail::validated(t, {kMovingLoadKeys}, [&] { c.validate(); });
   return c;

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include <railvib/soil/moving_load.hpp>
+#include <railvib/soil/dynamic_moving_load.hpp>
 #include <railvib/study/study.hpp>
 
 namespace railvib::propagation {
@@ -20,6 +20,11 @@ struct MovingLoadSetup {
   std::string axle_source;    ///< where the axles came from, for messages
   /// Rayleigh speed of the top layer [m/s]; 0 on a Winkler bed.
   double rayleigh_speed_m_s = 0;
+  /// [moving_load] dynamic: the contact forces of the study's simulation as
+  /// moving loads (study/dynamic_moving_load_study.hpp); the grid is then
+  /// dynamic_wavenumber_grid's.
+  bool dynamic = false;
+  DynamicLoadOptions dynamic_options;
 };
 
 /// The track per unit length: 2EI, 2ρA, 2k_p/d, 2c_p/d, m_s/d, k_b/d, c_b/d.
