@@ -132,7 +132,7 @@ int run_moving_load(int argc, char** argv) {
     auto d = propagation::dynamic_moving_load_response(setup.model, setup.axles, loads.histories, setup.options,
                                                        setup.dynamic_options);
     std::cout << "  " << d.harmonics << " load harmonics (step " << d.harmonic_step_hz << " Hz), " << d.table_cells
-              << " transfers tabulated (step " << setup.dynamic_options.table_step_hz << " Hz)\n";
+              << " transfers solved (table step " << d.table_step_hz << " Hz)\n";
     r = std::move(d.passage);
   } else {
     r = propagation::moving_load_response(setup.model, setup.axles, setup.options);

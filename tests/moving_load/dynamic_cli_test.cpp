@@ -49,7 +49,7 @@ CliResult moving_load(const ScratchDir& tmp, const fs::path& s, const std::strin
 }  // namespace
 
 TEST_CASE("moving-load CLI with dynamic loads: the simulated contact forces act near the observation section only",
-          "[slow][moving_load]") {
+          "[fast][moving_load]") {
   ScratchDir tmp("moving_load_dynamic");
   // The same grid for both runs (the dynamic rule's), so the series compare
   // sample by sample.
@@ -103,7 +103,7 @@ TEST_CASE("moving-load CLI with dynamic loads: guard rails name the key and writ
       {"no irregularity", study(60, dyn, ""), "", 1, "moving_load.dynamic"},
       {"axles file", study(60, dyn + "axles = \"axle.csv\"\n"), "", 1, "moving_load.axles"},
       {"speed other than the vehicle's", study(60, dyn + "speed_kmh = 200\n"), "", 1, "moving_load.speed_kmh"},
-      {"dynamic step 0", study(60, dyn + "dynamic_step = 0\n"), "", 1, "moving_load.dynamic_step"},
+      {"dynamic step < 0", study(60, dyn + "dynamic_step = -1\n"), "", 1, "moving_load.dynamic_step"},
       {"too few wavenumbers for dynamic loads", study(60, dyn + "window = 240\nwavenumbers = 200\n"), "", 1,
        "moving_load.wavenumbers"},
       {"a record shorter than the passage", study(60, dyn, kIrregularity, "duration = 0.3\n"), "", 1,

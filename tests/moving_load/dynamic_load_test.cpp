@@ -200,7 +200,7 @@ TEST_CASE("dynamic moving loads: bad records and options name the field", "[fast
   CHECK(input_error_key([&] { (void)dynamic_moving_load_response(model, axle, {h, h}, o); }) ==
         "dynamic_moving_load_response.histories");
   DynamicLoadOptions d;
-  d.table_step_hz = 0;
+  d.table_step_hz = -1;
   CHECK(input_error_key([&] { (void)dynamic_moving_load_response(model, axle, {h}, o, d); }) ==
         "DynamicLoadOptions.table_step_hz");
   // Enough wavenumbers for the quasi-static rule, too few for dynamic loads.
@@ -209,4 +209,37 @@ TEST_CASE("dynamic moving loads: bad records and options name the field", "[fast
   CHECK(input_error_key([&] { (void)wavenumber_grid(model, axle, o); }) == "(no error)");
   CHECK(input_error_key([&] { (void)dynamic_moving_load_response(model, axle, {h}, o); }) ==
         "MovingLoadOptions.wavenumbers");
+}
+
+TEST_CASE("dynamic moving loads: the optional interpolation in omega converges at fourth order on the beam",
+          "[fast][moving_load]") {
+  // Every K-th ω node solved, the others interpolated by a cubic: the
+  // error falls like (K/T)⁴ once the step is small against the distance of
+  // H's poles from the real ω axis (c/2m = 600 rad/s on this beam). The
+  // steps here, 168 and 335 rad/s, are still a fair fraction of it
+  // (measured order 3.45), so the order asked is > 3: a linear
+  // interpolation would give 2. K = 1 is the exact lattice of the other
+  // checks.
+  const auto model = beam_on_bed();
+  MovingLoadOptions o;
+  o.speed_m_s = 400;
+  o.f_max_hz = 2100;
+  o.window_m = 120;
+  o.clearance_m = 60;
+  const double T = o.window_m / o.speed_m_s;
+  AxleLoadHistory h;
+  h.dt_s = T / 2048;
+  for (std::size_t i = 0; i < 2048; ++i) h.force_n.push_back(1e5 * std::cos(2 * kPi * 10 * static_cast<double>(i) * h.dt_s));
+  auto rail = [&](double K) {
+    DynamicLoadOptions d;
+    d.table_step_hz = K / T;
+    const auto r = dynamic_moving_load_response(model, {{0.0, 0.0}}, {h}, o, d);
+    CHECK(r.table_step_hz == Approx(K / T));
+    return r.passage.rail_displacement_m;
+  };
+  const auto exact = rail(1), coarse = rail(16), fine = rail(8);
+  const double e_coarse = max_diff(coarse, exact), e_fine = max_diff(fine, exact);
+  INFO("errors " << e_coarse / max_abs(exact) << " (K = 16), " << e_fine / max_abs(exact) << " (K = 8)");
+  CHECK(e_fine > 0);
+  CHECK(std::log2(e_coarse / e_fine) > 3);
 }

@@ -78,8 +78,8 @@ DynamicMovingLoadResponse dynamic_moving_load_response(const soil::TrackSoilMode
                                                        const std::vector<AxleLoadHistory>& histories,
                                                        const MovingLoadOptions& o, const DynamicLoadOptions& d) {
   model.validate();
-  if (!(d.table_step_hz > 0) || !std::isfinite(d.table_step_hz))
-    throw InputError("DynamicLoadOptions.table_step_hz", "must be > 0 (got " + checks::show(d.table_step_hz) + ")");
+  if (!(d.table_step_hz >= 0) || !std::isfinite(d.table_step_hz))
+    throw InputError("DynamicLoadOptions.table_step_hz", "must be >= 0 (got " + checks::show(d.table_step_hz) + ")");
   if (!(d.significance >= 0 && d.significance < 1))
     throw InputError("DynamicLoadOptions.significance", "must be in [0, 1) (got " + checks::show(d.significance) + ")");
   DynamicMovingLoadResponse out;
@@ -172,9 +172,13 @@ DynamicMovingLoadResponse dynamic_moving_load_response(const soil::TrackSoilMode
   }
 
   if (!harmonics.empty()) {
-    // The table H(k_m, ω_q), ω_q = q Δω, over the cells that the lines of
-    // the significant harmonics come within the cubic stencil of.
-    const double dw = 2 * kPi * d.table_step_hz;
+    // Every line point sits on the lattice ω = n·2π/T (Δk·v = 2π/T). The
+    // table H(k_m, ω_q), ω_q = q Δω, Δω = K·2π/T, holds the lattice nodes
+    // the significant harmonics' lines fall on (K = 1) or come within the
+    // cubic stencil of (K > 1).
+    const auto K = d.table_step_hz > 0 ? std::max<long long>(1, std::llround(d.table_step_hz * T)) : 1LL;
+    out.table_step_hz = static_cast<double>(K) / T;
+    const double dw = dw_harmonic * static_cast<double>(K);
     const auto Q = static_cast<std::size_t>(std::floor(w_max / dw)) + 3;
     const double w_top = dw_harmonic * static_cast<double>(harmonics.back());
     const auto M = std::min<std::size_t>(bins - 2, static_cast<std::size_t>(std::ceil((w_max + w_top) / (v * dk))));
@@ -191,7 +195,13 @@ DynamicMovingLoadResponse dynamic_moving_load_response(const soil::TrackSoilMode
         const double w = line_omega(p, m);
         const auto mk = static_cast<std::size_t>(std::llabs(m));
         if (!on_line(mk, w)) continue;
-        const auto q = static_cast<long long>(std::floor(std::abs(w) / dw));
+        const double x = std::abs(w) / dw;
+        const auto node = std::llround(x);
+        if (std::abs(x - static_cast<double>(node)) < 1e-6) {
+          needed[mk * Q + static_cast<std::size_t>(node)] = 1;
+          continue;
+        }
+        const auto q = static_cast<long long>(std::floor(x));
         for (long long s = q - 1; s <= q + 2; ++s) needed[mk * Q + static_cast<std::size_t>(std::llabs(s))] = 1;
       }
     std::vector<std::size_t> cells;
@@ -210,13 +220,19 @@ DynamicMovingLoadResponse dynamic_moving_load_response(const soil::TrackSoilMode
     std::vector<Complex> h(stride);
     auto interpolate = [&](std::size_t mk, double w) {
       const double s = std::abs(w) / dw;
+      const auto node = std::llround(s);
+      if (std::abs(s - static_cast<double>(node)) < 1e-6) {
+        const Complex* cell = &table[(mk * Q + static_cast<std::size_t>(node)) * stride];
+        for (std::size_t j = 0; j < stride; ++j) h[j] = w < 0 ? std::conj(cell[j]) : cell[j];
+        return;
+      }
       const auto q = static_cast<long long>(std::floor(s));
       const auto wt = cubic_weights(s - static_cast<double>(q));
       std::fill(h.begin(), h.end(), Complex(0));
       for (int i = 0; i < 4; ++i) {
-        const long long node = q - 1 + i;
-        const Complex* cell = &table[(mk * Q + static_cast<std::size_t>(std::llabs(node))) * stride];
-        for (std::size_t j = 0; j < stride; ++j) h[j] += wt[i] * (node < 0 ? std::conj(cell[j]) : cell[j]);
+        const long long n = q - 1 + i;
+        const Complex* cell = &table[(mk * Q + static_cast<std::size_t>(std::llabs(n))) * stride];
+        for (std::size_t j = 0; j < stride; ++j) h[j] += wt[i] * (n < 0 ? std::conj(cell[j]) : cell[j]);
       }
       if (w < 0)
         for (auto& x : h) x = std::conj(x);

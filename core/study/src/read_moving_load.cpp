@@ -23,8 +23,8 @@ void MovingLoadConfig::validate() const {
     throw InputError("MovingLoadConfig.strip", "must be \"mean\" or \"centre\" (got \"" + strip + "\")");
   if (!(tolerance > 0 && tolerance < 0.1))
     throw InputError("MovingLoadConfig.tolerance", "must be in (0, 0.1) (got " + checks::show(tolerance) + ")");
-  if (!(dynamic_step_hz > 0) || !std::isfinite(dynamic_step_hz))
-    throw InputError("MovingLoadConfig.dynamic_step_hz", "must be > 0 Hz (got " + checks::show(dynamic_step_hz) + ")");
+  if (!(dynamic_step_hz >= 0) || !std::isfinite(dynamic_step_hz))
+    throw InputError("MovingLoadConfig.dynamic_step_hz", "must be >= 0 Hz (got " + checks::show(dynamic_step_hz) + ")");
 }
 
 namespace {

@@ -12,12 +12,12 @@
 //   u(0, t) = Σ_p e^{iω̃_p t} W_p(c − v t),
 //   W_p(ξ) = (1/2π) ∫ H(k, ω̃_p + k v) Σ_a ĝ_ap e^{ikξ_a} e^{−ikξ} dk:
 // each harmonic is a moving-load field on its own line ω = ω̃_p + kv of the
-// (k, ω) plane; p = 0 is moving_load.hpp's quasi-static route. The p = 0
-// line is solved exactly; for p ≥ 1 the transfer H(|k|, |ω|) is tabulated
-// on the grid's wavenumbers at ω_q = q Δω and interpolated in ω (cubic
-// Lagrange, H(k, −ω) = conj H(k, ω)), so the cost is one table cell per
-// (k_m, ω_q) that some significant harmonic's line comes near, instead of
-// one transfer per (k_m, p).
+// (k, ω) plane; p = 0 is moving_load.hpp's quasi-static route. With
+// k_m = mΔk and Δk·v = 2π/T every line point lies on the lattice
+// (k_m, ω_n = n·2π/T), and H(k, ω) = H(−k, ω) = conj H(k, −ω): the transfer
+// is solved once per lattice node (|m|, |n|) that a significant harmonic's
+// line falls on, not once per (m, p). Optionally only every K-th ω node is
+// solved and the others interpolated in ω (cubic Lagrange).
 #include <cstddef>
 #include <vector>
 
@@ -37,11 +37,12 @@ struct AxleLoadHistory {
 };
 
 struct DynamicLoadOptions {
-  /// Δf of the transfer's frequency table [Hz] at each wavenumber (the
-  /// harmonics' lines are interpolated from it). 0.5 Hz resolves the phase
-  /// of a receiver's response (one turn per c_R / y Hz, 6.5 Hz at 25 m on the
-  /// Mévergnies top layer) and the track's own resonances.
-  double table_step_hz = 0.5;
+  /// Δf of the transfer's frequency table [Hz], rounded to K/T (K ≥ 1
+  /// whole); 0: 1/T, every lattice node solved, no interpolation (exact).
+  /// K > 1 solves every K-th ω node and interpolates the others: K times
+  /// cheaper, but a soil's damped surface-wave peaks are 2βf wide in ω at
+  /// fixed k, so it is only accurate where K/T ≪ 2βf (docs/moving-load.md).
+  double table_step_hz = 0;
   /// Harmonics ω̃_p > 0 whose largest |ĝ_ap| is below this fraction of the
   /// largest coefficient (the mean loads included) are left out: their
   /// lines are neither tabulated nor summed.
@@ -51,8 +52,9 @@ struct DynamicLoadOptions {
 struct DynamicMovingLoadResponse {
   MovingLoadResponse passage;        ///< the time series, as moving_load_response
   std::size_t harmonics = 0;         ///< ω̃_p > 0 solved (significant, below f_max)
-  std::size_t table_cells = 0;       ///< transfers tabulated for p ≥ 1
+  std::size_t table_cells = 0;       ///< transfers solved for p ≥ 1
   double harmonic_step_hz = 0;       ///< 1/T
+  double table_step_hz = 0;          ///< K/T
 };
 
 /// The grid for dynamic loads: wavenumber_grid's rules, and k_max reaching

@@ -21,8 +21,8 @@
 //   dynamic             false; true: the wheel–rail contact forces of the
 //                       study's simulation as moving loads of varying amplitude
 //                       (study/dynamic_moving_load_study.hpp)
-//   dynamic_step  Hz    frequency step of the transfer table the dynamic
-//                       loads' harmonics are interpolated from (0.5)
+//   dynamic_step  Hz    frequency step of the transfer table for the dynamic
+//                       loads (0: exact, every node of the lattice 1/T)
 #include <cstddef>
 #include <filesystem>
 #include <string>
@@ -41,13 +41,13 @@ struct MovingLoadConfig {
   double tolerance = 1e-5;
   std::filesystem::path axles_file;  ///< resolved against the study's folder; empty: unset
   bool dynamic = false;
-  double dynamic_step_hz = 0.5;
+  double dynamic_step_hz = 0;
   SourceLocation where;  ///< of the [moving_load] table
 
   /// Throws InputError naming the field ("MovingLoadConfig.f_max_hz"):
   /// speed in [0, 1500] km/h, f_max > 0, window and clearance ≥ 0, an even
   /// wavenumber count, strip "mean" or "centre", 0 < tolerance < 0.1,
-  /// dynamic_step > 0.
+  /// dynamic_step ≥ 0.
   void validate() const;
 };
 
