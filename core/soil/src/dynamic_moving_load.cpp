@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 #include <complex>
+#include <cstdint>
 #include <numbers>
 #include <string>
 
@@ -208,11 +209,18 @@ DynamicMovingLoadResponse dynamic_moving_load_response(const soil::TrackSoilMode
     for (std::size_t c = 0; c < needed.size(); ++c)
       if (needed[c]) cells.push_back(c);
     out.table_cells = cells.size();
-    std::vector<Complex> table((M + 1) * Q * stride, 0.0);
+    if (cells.size() > (std::size_t{1} << 31))
+      throw InputError("MovingLoadOptions.f_max_hz", "dynamic loads would need " + std::to_string(cells.size()) +
+                                                         " transfers: lower f_max or the window");
+    // Only the solved cells are stored (at 250 Hz the full (k, ω) table of
+    // Mévergnies would take 0.4 GB); slot[] maps a cell to its row.
+    std::vector<std::uint32_t> slot(needed.size(), 0);
+    for (std::size_t i = 0; i < cells.size(); ++i) slot[cells[i]] = static_cast<std::uint32_t>(i);
+    std::vector<Complex> table(cells.size() * stride, 0.0);
     parallel_for(cells.size(), worker_count(o.threads, cells.size(), 16), Schedule::interleaved, [&](std::size_t i, int) {
       const std::size_t mk = cells[i] / Q, q = cells[i] % Q;
       const auto h = soil::track_soil_transfer(model, k_at(mk), dw * static_cast<double>(q), o.receivers_m);
-      Complex* cell = &table[cells[i] * stride];
+      Complex* cell = &table[i * stride];
       cell[0] = h.rail;
       for (std::size_t j = 0; j < nr; ++j) cell[1 + j] = h.receivers[j];
     });
@@ -222,7 +230,7 @@ DynamicMovingLoadResponse dynamic_moving_load_response(const soil::TrackSoilMode
       const double s = std::abs(w) / dw;
       const auto node = std::llround(s);
       if (std::abs(s - static_cast<double>(node)) < 1e-6) {
-        const Complex* cell = &table[(mk * Q + static_cast<std::size_t>(node)) * stride];
+        const Complex* cell = &table[slot[mk * Q + static_cast<std::size_t>(node)] * stride];
         for (std::size_t j = 0; j < stride; ++j) h[j] = w < 0 ? std::conj(cell[j]) : cell[j];
         return;
       }
@@ -231,7 +239,7 @@ DynamicMovingLoadResponse dynamic_moving_load_response(const soil::TrackSoilMode
       std::fill(h.begin(), h.end(), Complex(0));
       for (int i = 0; i < 4; ++i) {
         const long long n = q - 1 + i;
-        const Complex* cell = &table[(mk * Q + static_cast<std::size_t>(std::llabs(n))) * stride];
+        const Complex* cell = &table[slot[mk * Q + static_cast<std::size_t>(std::llabs(n))] * stride];
         for (std::size_t j = 0; j < stride; ++j) h[j] += wt[i] * (n < 0 ? std::conj(cell[j]) : cell[j]);
       }
       if (w < 0)
