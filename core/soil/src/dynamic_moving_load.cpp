@@ -96,6 +96,12 @@ DynamicMovingLoadResponse dynamic_moving_load_response(const soil::TrackSoilMode
   // The loads' Fourier coefficients at ω̃_p = 2πp/T (trapezoid rule on the
   // record's own samples: no resampling, so nothing above the passage's
   // Nyquist frequency folds back), low-passed like the outputs.
+  // The series' frame puts the leading axle lead·Δξ before the section at
+  // t = 0 (the clearance rounded to the grid, as moving_load_response); the
+  // records, given with the clearance itself, are shifted to it so that each
+  // force stays at its position along the track.
+  const auto lead = static_cast<long long>(std::llround(r.grid.clearance_m / dxi));
+  const double shift_s = (static_cast<double>(lead) * dxi - r.grid.clearance_m) / v;
   std::size_t P = 0;
   while (static_cast<double>(P + 1) / T < o.f_max_hz) ++P;
   std::vector<std::vector<Complex>> g(na, std::vector<Complex>(P + 1, 0.0));
@@ -108,7 +114,7 @@ DynamicMovingLoadResponse dynamic_moving_load_response(const soil::TrackSoilMode
       const double wp = dw_harmonic * static_cast<double>(p);
       Complex sum = 0;
       for (std::size_t i = 0; i < h.force_n.size(); ++i)
-        sum += h.force_n[i] * std::polar(1.0, -wp * (h.t0_s + static_cast<double>(i) * h.dt_s));
+        sum += h.force_n[i] * std::polar(1.0, -wp * (h.t0_s + shift_s + static_cast<double>(i) * h.dt_s));
       g[a][p] += scale * moving_load_low_pass(static_cast<double>(p) / T, o.f_max_hz) * sum;
     }
     g[a][0] = g[a][0].real();  // the mean of a real load
@@ -130,7 +136,6 @@ DynamicMovingLoadResponse dynamic_moving_load_response(const soil::TrackSoilMode
   auto k_at = [&](std::size_t m) {
     return m == 0 ? (model.soil.empty() ? 0.0 : dk / (2 * std::numbers::e)) : dk * static_cast<double>(m);
   };
-  const auto lead = static_cast<long long>(std::llround(r.grid.clearance_m / dxi));
   auto source_index = [&](std::size_t j) {
     long long n = (lead - static_cast<long long>(j)) % static_cast<long long>(N);
     return static_cast<std::size_t>(n < 0 ? n + static_cast<long long>(N) : n);

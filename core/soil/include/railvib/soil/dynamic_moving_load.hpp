@@ -27,7 +27,9 @@ namespace railvib::propagation {
 
 /// The varying part d_a(t) of one axle's load [N, downward], added to its
 /// AxleLoad::load_n: samples force_n[i] at t = t0_s + i·dt_s in passage
-/// time (t = 0 as in moving_load_response), 0 outside the record. The record
+/// time, when the axle is at ξ_a − c + v t (c the grid's clearance), 0
+/// outside the record. (The series' t = 0 is that of moving_load_response,
+/// c rounded to the grid step: the records are shifted by the difference.) The record
 /// lies within the passage [0, T], T = L/v; it should start and end at 0
 /// (a jump is a broadband load).
 struct AxleLoadHistory {
