@@ -7,6 +7,7 @@
 
 #include <optional>
 
+#include <railvib/study/dynamic_moving_load_study.hpp>
 #include <railvib/study/moving_load_study.hpp>
 
 #include "bindings.hpp"
@@ -27,6 +28,8 @@ py::dict moving_load(const PyStudy& py_study, const std::optional<std::vector<do
   d["receivers_m"] = owning_array(std::vector<double>(receivers));
   d["rayleigh_speed_m_s"] = setup.rayleigh_speed_m_s;
   d["axles"] = setup.axles.size();
+  if (speeds_kmh && setup.dynamic)
+    throw InputError("moving_load.dynamic", "speeds_kmh takes the quasi-static loads only: dynamic = true runs one passage at the simulation's speed");
   if (speeds_kmh) {
     std::vector<double> v;
     for (double s : *speeds_kmh) v.push_back(s / 3.6);  // the library refuses speeds <= 0 or above 1500 km/h
@@ -42,7 +45,13 @@ py::dict moving_load(const PyStudy& py_study, const std::optional<std::vector<do
     d["ppv_m_s"] = owning_array(std::move(ppv), {static_cast<py::ssize_t>(curve.size()), n_r});
     return d;
   }
-  auto r = without_gil([&] { return propagation::moving_load_response(setup.model, setup.axles, setup.options); });
+  // [moving_load] dynamic = true: the study's simulated contact forces as moving loads, as the command does.
+  auto r = without_gil([&] {
+    if (!setup.dynamic) return propagation::moving_load_response(setup.model, setup.axles, setup.options);
+    const auto loads = propagation::simulated_axle_loads(*study, setup);
+    return propagation::dynamic_moving_load_response(setup.model, setup.axles, loads.histories, setup.options,
+                                                     setup.dynamic_options).passage;
+  });
   const auto n_t = static_cast<py::ssize_t>(r.time_s.size());
   std::vector<double> v;
   v.reserve(static_cast<std::size_t>(n_r * n_t));
