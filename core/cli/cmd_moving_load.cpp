@@ -6,6 +6,7 @@
 // receivers and their metrics; or the peaks against speed (critical speed).
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <iostream>
 #include <sstream>
 
@@ -57,17 +58,28 @@ std::string critical_speed_script(const std::vector<double>& receivers, double r
 
 }  // namespace
 
+// cmd_moving_load_forces.cpp: --forces.
+int moving_load_from_forces(const Study& study, const propagation::MovingLoadSetup& setup,
+                            const std::filesystem::path& forces_file, int sleeper, bool discrete,
+                            const std::filesystem::path& output);
+
 int run_moving_load(int argc, char** argv) {
   po::options_description options("options");
   po::positional_options_description positional;
   StudyArgs args;
   std::string speeds_text;
   int threads = 0;
+  std::filesystem::path forces_file;
+  int sleeper = -1;
+  bool discrete = false;
   add_study_options(options, positional, args, "moving-load-out");
   options.add_options()
     ("speeds-kmh", po::value<std::string>(&speeds_text), "LO:HI:N: one passage per speed, writes critical_speed.csv and critical_speed.png instead of the time series")
-    ("threads", po::value<int>(&threads)->default_value(0), "worker threads over wavenumbers (0: all cores)");
-  if (!parse(argc, argv, "railvib moving-load STUDY [-o DIR] [--speeds-kmh LO:HI:N] [--set key=value]...",
+    ("threads", po::value<int>(&threads)->default_value(0), "worker threads over wavenumbers (0: all cores)")
+    ("forces", po::value<std::filesystem::path>(&forces_file), "ground_forces.csv of a simulate run: one sleeper's force applied to every sleeper of an unbounded track on the [soil] (decoupled route without track ends); writes ground_velocity.csv and metrics.csv")
+    ("sleeper", po::value<int>(&sleeper), "with --forces: the sleeper column to use (default: the central one)")
+    ("discrete", po::bool_switch(&discrete), "with --forces: the sleepers at their positions instead of smeared");
+  if (!parse(argc, argv, "railvib moving-load STUDY [-o DIR] [--speeds-kmh LO:HI:N | --forces ground_forces.csv] [--set key=value]...",
              "The infinite track (rail, pads, sleepers smeared, ballast) on the study's layered [soil]\n"
              "through a strip the sleeper length wide (or, without [soil], on a Winkler [foundation]),\n"
              "in the frequency-wavenumber domain, under the train's axle loads moving at constant speed\n"
@@ -75,7 +87,8 @@ int run_moving_load(int argc, char** argv) {
              "rail_displacement.csv (time_s, displacement_m; positive down), ground_velocity.csv\n"
              "(time_s, receiver_<d>m; m/s, upward) and metrics.csv (receiver_m, ppv_m_s, kb_fmax);\n"
              "with --speeds-kmh, critical_speed.csv (speed_kmh, rail_displacement_max_m,\n"
-             "ppv_<d>m_m_s...) and critical_speed.png with the top layer's Rayleigh speed marked.",
+             "ppv_<d>m_m_s...) and critical_speed.png with the top layer's Rayleigh speed marked;\n"
+             "with --forces, the ground velocity of one sleeper's force on every sleeper (no track ends).",
              options, positional)) {
     return 0;
   }
@@ -91,6 +104,10 @@ int run_moving_load(int argc, char** argv) {
             << (setup.rayleigh_speed_m_s > 0 ? ", top-layer Rayleigh speed " + io::format_number(setup.rayleigh_speed_m_s * 3.6) + " km/h" : "")
             << "\n";
 
+  if (!forces_file.empty()) {
+    if (!speeds.empty()) throw po::error("--forces and --speeds-kmh exclude each other");
+    return moving_load_from_forces(study, setup, forces_file, sleeper, discrete, args.output);
+  }
   if (!speeds.empty()) {
     std::vector<double> v;
     for (double s : speeds) {
