@@ -47,6 +47,13 @@ struct SleeperForcePassageOptions {
   int threads = 0;  ///< ≤ 0: hardware concurrency
 };
 
+/// Σ_n H(n d, y_j, ω) e^{−iω n d / v} at the receivers [m/N] (the Poisson
+/// sum above: H̃(ω/v)/d smeared, with the images when `options.discrete`),
+/// for ω > 0; the displacement of a unit force history's component ω.
+/// Throws InputError like sleeper_force_passage.
+[[nodiscard]] std::vector<soil::Complex> moving_sleeper_flexibility(const soil::TrackSoilModel& model, double omega_rad_s,
+                                                                    const SleeperForcePassageOptions& options);
+
 /// Ground velocity at the receivers (m/s, upward, as `freefield` writes
 /// it), on the force's time step; time_s[j] is the force record's time (the
 /// padding before its first sample has t < 0).
