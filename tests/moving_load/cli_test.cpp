@@ -94,3 +94,37 @@ TEST_CASE("moving-load CLI: guard rails name the key, exit 1 or 2 and write noth
   const auto r = moving_load(tmp, write(tmp, "c.toml", study("[foundation]\nmodel = \"clm\"\nmass = 460\nk = 40e6\nc = 426e3\n")));
   CHECK_THAT(r.err, Contains("winkler") && Contains("[soil]"));
 }
+
+TEST_CASE("moving-load CLI --forces: a sleeper's force on every sleeper, and its guard rails", "[fast][moving_load]") {
+  ScratchDir tmp("moving_load_forces_cli");
+  // A 100 kN half-sine of 0.05 s on sleeper 1 (the central column), 1 kHz.
+  std::string csv = "time_s,sleeper_0,sleeper_1,sleeper_2\n";
+  for (int i = 0; i <= 400; ++i) {
+    const double t = i * 1e-3, f = (t > 0.1 && t < 0.15) ? 1e5 * std::sin(3.141592653589793 * (t - 0.1) / 0.05) : 0.0;
+    csv += std::to_string(t) + ",0," + std::to_string(f) + ",0\n";
+  }
+  const auto forces = write(tmp, "ground_forces.csv", csv);
+  const auto s = write(tmp, "s.toml", study(kSoil + "[moving_load]\nspeed_kmh = 300\nf_max = 60\n"));
+  SECTION("writes the ground velocity and its metrics") {
+    const auto r = moving_load(tmp, s, "--forces '" + forces.string() + "'");
+    INFO(r.out << r.err);
+    REQUIRE(r.exit_code == 0);
+    CHECK_THAT(r.out, Contains("sleeper 1 of"));
+    const auto m = railvib::io::read_csv(tmp.path / "out" / "metrics.csv");
+    const double ppv = m.column("ppv_m_s").at(0);
+    CHECK(std::isfinite(ppv));
+    CHECK(ppv > 0);
+    CHECK(fs::exists(tmp.path / "out" / "ground_velocity.csv"));
+  }
+  SECTION("a missing sleeper column is an input error naming it") {
+    const auto r = moving_load(tmp, s, "--forces '" + forces.string() + "' --sleeper 7");
+    CHECK(r.exit_code == 1);
+    CHECK_THAT(r.err, Contains("sleeper_7"));
+    CHECK(!fs::exists(tmp.path / "out"));
+  }
+  SECTION("--forces with --speeds-kmh is a usage error") {
+    const auto r = moving_load(tmp, s, "--forces '" + forces.string() + "' --speeds-kmh 100:200:2");
+    CHECK(r.exit_code == 2);
+    CHECK(!fs::exists(tmp.path / "out"));
+  }
+}
