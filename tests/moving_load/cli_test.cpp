@@ -22,12 +22,6 @@ namespace {
 const std::string kSoil =
     "[soil]\nlayers = [ { E = 100e6, nu = 0.3, rho = 1800, damping = 0.025 } ]\nreceivers = [9.0]\n";
 
-fs::path write(const ScratchDir& tmp, const std::string& name, const std::string& text) {
-  const fs::path p = tmp.path / name;
-  std::ofstream(p) << text;
-  return p;
-}
-
 std::string study(const std::string& rest) { return "format = 1\n" + table3_track_toml(41, "", true) + rest; }
 
 CliResult moving_load(const ScratchDir& tmp, const fs::path& s, const std::string& extra = "") {
@@ -38,8 +32,8 @@ CliResult moving_load(const ScratchDir& tmp, const fs::path& s, const std::strin
 
 TEST_CASE("moving-load CLI: one slow axle on a Winkler study gives Fryba's static deflection", "[fast][moving_load]") {
   ScratchDir tmp("moving_load_cli");
-  write(tmp, "axle.csv", "wheelset,x_m,load_n\n0,0,100000\n");
-  const auto s = write(tmp, "w.toml", study("[foundation]\nmodel = \"winkler\"\nk = 40e6\n"
+  write_file(tmp, "axle.csv", "wheelset,x_m,load_n\n0,0,100000\n");
+  const auto s = write_file(tmp, "w.toml", study("[foundation]\nmodel = \"winkler\"\nk = 40e6\n"
                                             "[moving_load]\nspeed_kmh = 3.6\nf_max = 5\naxles = \"axle.csv\"\n"));
   const auto r = moving_load(tmp, s);
   INFO(r.out << r.err);
@@ -59,7 +53,7 @@ TEST_CASE("moving-load CLI: one slow axle on a Winkler study gives Fryba's stati
 
 TEST_CASE("moving-load CLI: guard rails name the key, exit 1 or 2 and write nothing", "[fast][moving_load]") {
   ScratchDir tmp("moving_load_guard");
-  write(tmp, "axle.csv", "wheelset,x_m,load_n\n0,0,100000\n");
+  write_file(tmp, "axle.csv", "wheelset,x_m,load_n\n0,0,100000\n");
   struct Case {
     const char* what;
     std::string text, extra;
@@ -82,7 +76,7 @@ TEST_CASE("moving-load CLI: guard rails name the key, exit 1 or 2 and write noth
       {"--speeds-kmh malformed", study(soil_ml), "--speeds-kmh 100-200", 2, "--speeds-kmh"},
   };
   for (const auto& c : cases) {
-    const auto s = write(tmp, "s.toml", c.text);
+    const auto s = write_file(tmp, "s.toml", c.text);
     const auto r = moving_load(tmp, s, c.extra);
     INFO(c.what << ": " << r.err);
     CHECK(r.exit_code == c.code);
@@ -91,7 +85,7 @@ TEST_CASE("moving-load CLI: guard rails name the key, exit 1 or 2 and write noth
     fs::remove_all(tmp.path / "out");  // a failed case must not hide the next
   }
   // The foundation message says what the model takes.
-  const auto r = moving_load(tmp, write(tmp, "c.toml", study("[foundation]\nmodel = \"clm\"\nmass = 460\nk = 40e6\nc = 426e3\n")));
+  const auto r = moving_load(tmp, write_file(tmp, "c.toml", study("[foundation]\nmodel = \"clm\"\nmass = 460\nk = 40e6\nc = 426e3\n")));
   CHECK_THAT(r.err, Contains("winkler") && Contains("[soil]"));
 }
 
@@ -103,8 +97,8 @@ TEST_CASE("moving-load CLI --forces: a sleeper's force on every sleeper, and its
     const double t = i * 1e-3, f = (t > 0.1 && t < 0.15) ? 1e5 * std::sin(3.141592653589793 * (t - 0.1) / 0.05) : 0.0;
     csv += std::to_string(t) + ",0," + std::to_string(f) + ",0\n";
   }
-  const auto forces = write(tmp, "ground_forces.csv", csv);
-  const auto s = write(tmp, "s.toml", study(kSoil + "[moving_load]\nspeed_kmh = 300\nf_max = 60\n"));
+  const auto forces = write_file(tmp, "ground_forces.csv", csv);
+  const auto s = write_file(tmp, "s.toml", study(kSoil + "[moving_load]\nspeed_kmh = 300\nf_max = 60\n"));
   SECTION("writes the ground velocity and its metrics") {
     const auto r = moving_load(tmp, s, "--forces '" + forces.string() + "'");
     INFO(r.out << r.err);

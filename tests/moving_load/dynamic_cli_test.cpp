@@ -36,12 +36,6 @@ std::string study(int sleepers, const std::string& moving_load, const std::strin
          "[moving_load]\n" + moving_load;
 }
 
-fs::path write(const ScratchDir& tmp, const std::string& name, const std::string& text) {
-  const fs::path p = tmp.path / name;
-  std::ofstream(p) << text;
-  return p;
-}
-
 CliResult moving_load(const ScratchDir& tmp, const fs::path& s, const std::string& out, const std::string& extra = "") {
   return run_cli("moving-load '" + s.string() + "' " + extra + " -o '" + (tmp.path / out).string() + "'", tmp);
 }
@@ -54,8 +48,8 @@ TEST_CASE("moving-load CLI with dynamic loads: the simulated contact forces act 
   // The same grid for both runs (the dynamic rule's), so the series compare
   // sample by sample.
   const std::string grid = "f_max = 40\nwindow = 240\nclearance = 100\nwavenumbers = 1024\n";
-  const auto qs = moving_load(tmp, write(tmp, "q.toml", study(60, grid)), "q");
-  const auto dyn = moving_load(tmp, write(tmp, "d.toml", study(60, grid + "dynamic = true\n")), "d");
+  const auto qs = moving_load(tmp, write_file(tmp, "q.toml", study(60, grid)), "q");
+  const auto dyn = moving_load(tmp, write_file(tmp, "d.toml", study(60, grid + "dynamic = true\n")), "d");
   INFO(qs.out << qs.err << dyn.out << dyn.err);
   REQUIRE(qs.exit_code == 0);
   REQUIRE(dyn.exit_code == 0);
@@ -91,7 +85,7 @@ TEST_CASE("moving-load CLI with dynamic loads: the simulated contact forces act 
 
 TEST_CASE("moving-load CLI with dynamic loads: guard rails name the key and write nothing", "[fast][moving_load]") {
   ScratchDir tmp("moving_load_dynamic_guard");
-  write(tmp, "axle.csv", "wheelset,x_m,load_n\n0,0,100000\n");
+  write_file(tmp, "axle.csv", "wheelset,x_m,load_n\n0,0,100000\n");
   struct Case {
     const char* what;
     std::string text, extra;
@@ -114,7 +108,7 @@ TEST_CASE("moving-load CLI with dynamic loads: guard rails name the key and writ
       {"--speeds-kmh", study(60, dyn), "--speeds-kmh 100:200:2", 2, "--speeds-kmh"},
   };
   for (const auto& c : cases) {
-    const auto s = write(tmp, "s.toml", c.text);
+    const auto s = write_file(tmp, "s.toml", c.text);
     const auto r = moving_load(tmp, s, "out", c.extra);
     INFO(c.what << ": " << r.err);
     CHECK(r.exit_code == c.code);

@@ -22,22 +22,15 @@
 #include <railvib/soil/moving_load.hpp>
 #include <railvib/soil/track_soil.hpp>
 
+#include "support/soil_layers.hpp"
+
 using namespace railvib;
+using railvib::testing::layer_of_shear_speed;
 using soil::Complex;
 
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-
-soil::Layer layer(double cs, double nu, double rho, double beta, double h = 0) {
-  soil::Layer l;
-  l.thickness_m = h;
-  l.nu = nu;
-  l.rho_kg_m3 = rho;
-  l.E_pa = 2 * (1 + nu) * rho * cs * cs;
-  l.damping = beta;
-  return l;
-}
 
 // ∫ G(√(x²+y²)) cos(kx) dx over the whole line, point loads (strip width 0).
 Complex superposition(const std::vector<soil::Layer>& layers, double k, double omega, double y, double x_max) {
@@ -80,8 +73,8 @@ TEST_CASE("line flexibility, inverse over k_x at a fixed frequency: the point an
   // r = y, or its mean over the segment (Gauss–Legendre). The k_x integral
   // (Boost's adaptive Gauss–Kronrod) crosses the Rayleigh pole's square-root
   // peak at k_x = k_R and the body-wave branch points.
-  const std::vector<soil::Layer> soils[2] = {{layer(100, 1.0 / 3, 1800, 0.05)},
-                                            {layer(80, 0.3, 1800, 0.05, 3.0), layer(250, 0.3, 2000, 0.05)}};
+  const std::vector<soil::Layer> soils[2] = {{layer_of_shear_speed(100, 1.0 / 3, 1800, 0.05)},
+                                            {layer_of_shear_speed(80, 0.3, 1800, 0.05, 3.0), layer_of_shear_speed(250, 0.3, 2000, 0.05)}};
   const double omega = 2 * kPi * 10;
   for (const auto& ground : soils) {
     const soil::LayeredSoil s(ground, omega);
@@ -142,7 +135,7 @@ TEST_CASE("line flexibility of a half-space under a fast moving load: k_y integr
   // Above the Rayleigh speed the load radiates (the pole at k_y² = k_R² − k²
   // is on the k_y path); the damped waves decay within x_max, so the direct
   // superposition along the line converges.
-  const std::vector<soil::Layer> hs{layer(100, 1.0 / 3, 1800, 0.05)};
+  const std::vector<soil::Layer> hs{layer_of_shear_speed(100, 1.0 / 3, 1800, 0.05)};
   const double cR = soil::rayleigh_speed_m_s(hs[0]);
   const double k = 2.0, omega = k * 1.5 * cR;
   const double x_max = 20 / (0.05 * omega / cR) + 50;  // e^{−20} left
@@ -164,7 +157,7 @@ TEST_CASE("track on a soft half-space: the rail deflection grows as the train ap
   // more than the 5 % a quasi-static answer could drift by (grid, taper).
   propagation::MovingLoadOptions o;
   soil::TrackSoilModel m;
-  m.soil = {layer(60, 1.0 / 3, 1800, 0.05)};  // peat-like, c_R ≈ 56 m/s
+  m.soil = {layer_of_shear_speed(60, 1.0 / 3, 1800, 0.05)};  // peat-like, c_R ≈ 56 m/s
   const double cR = soil::rayleigh_speed_m_s(m.soil[0]);
   o.f_max_hz = 40;
   double last = 0, first = 0;

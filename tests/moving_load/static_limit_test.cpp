@@ -15,22 +15,15 @@
 #include <railvib/soil/layered_soil.hpp>
 #include <railvib/soil/track_soil.hpp>
 
+#include "support/soil_layers.hpp"
+
 using namespace railvib;
+using railvib::testing::layer_of_shear_speed;
 using soil::Complex;
 
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-
-soil::Layer layer(double cs, double nu, double rho, double beta, double h = 0) {
-  soil::Layer l;
-  l.thickness_m = h;
-  l.nu = nu;
-  l.rho_kg_m3 = rho;
-  l.E_pa = 2 * (1 + nu) * rho * cs * cs;
-  l.damping = beta;
-  return l;
-}
 
 // Shear modulus with the hysteretic damping, μ(1 + 2iβ) (DESIGN §3).
 Complex complex_shear_modulus(const soil::Layer& l) {
@@ -64,9 +57,9 @@ TEST_CASE("layered soil kernel at omega to 0: Boussinesq's (1 - nu) / (mu k), al
   // is complex (correspondence principle). The same soil cut into identical
   // layers runs the layer matrices and their assembly, not just the
   // half-space's.
-  const soil::Layer hs = layer(100, 1.0 / 3, 1800, 0.05);
+  const soil::Layer hs = layer_of_shear_speed(100, 1.0 / 3, 1800, 0.05);
   const std::vector<std::vector<soil::Layer>> soils{
-      {hs}, {layer(100, 1.0 / 3, 1800, 0.05, 0.7), layer(100, 1.0 / 3, 1800, 0.05, 2.5), hs}};
+      {hs}, {layer_of_shear_speed(100, 1.0 / 3, 1800, 0.05, 0.7), layer_of_shear_speed(100, 1.0 / 3, 1800, 0.05, 2.5), hs}};
   const Complex g_ref = (1 - hs.nu) / complex_shear_modulus(hs);
   const double omega = 2 * kPi * 0.01;
   for (const auto& ground : soils) {
@@ -90,7 +83,7 @@ TEST_CASE("slow load on the bare half-space: Boussinesq's point load and its mea
   // Boussinesq across |y'| < b/2: (1 − ν)/(2π μ b) · ln((y + b/2)/(y − b/2)).
   // The field is the real part of the complex-modulus answer, Re[1/μ*] at μ* =
   // μ(1 + 2iβ) (hysteretic damping holds at ω → 0).
-  const soil::Layer hs = layer(100, 1.0 / 3, 1800, 0.05);
+  const soil::Layer hs = layer_of_shear_speed(100, 1.0 / 3, 1800, 0.05);
   const double cR = soil::rayleigh_speed_m_s(hs), y = 3.0, b = 2.6;
   const double mu_inverse = (1.0 / complex_shear_modulus(hs)).real();
   const double point = (1 - hs.nu) * mu_inverse / (2 * kPi * y);
@@ -112,7 +105,7 @@ TEST_CASE("load moving on the bare half-space: the steady displacement grows tow
   // start, and at 0.95 c_R at least twice the static value (the undamped
   // growth of Eason's solution is ∝ (1 − v²/c_R²)^{-1/2}-like near c_R;
   // damping β = 0.05 caps it, so the factor 2 is a floor, not a fit).
-  const soil::Layer hs = layer(100, 1.0 / 3, 1800, 0.05);
+  const soil::Layer hs = layer_of_shear_speed(100, 1.0 / 3, 1800, 0.05);
   const double cR = soil::rayleigh_speed_m_s(hs), y = 3.0;
   const double u0 = steady_displacement({hs}, 0.01 * cR, 0, y);
   double last = u0;

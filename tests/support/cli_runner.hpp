@@ -49,6 +49,13 @@ inline CliResult run_cli(const std::string& args, const ScratchDir& scratch) {
   return r;
 }
 
+/// Writes `text` into the scratch folder as `name`; returns its path.
+inline std::filesystem::path write_file(const ScratchDir& scratch, const std::string& name, const std::string& text) {
+  const auto p = scratch.path / name;
+  std::ofstream(p) << text;
+  return p;
+}
+
 inline std::string example_study(const std::string& rel) { return std::string(RAILVIB_SOURCE_DIR) + "/examples/" + rel; }
 
 }  // namespace railvib::testing
