@@ -49,10 +49,9 @@ void check_inputs(const soil::TrackSoilModel& model, const SleeperForcePassageOp
                          " m (got " + checks::show(y_min) + " m): there the images' fields do not decay");
 }
 
-}  // namespace
-
-std::vector<Complex> moving_sleeper_flexibility(const soil::TrackSoilModel& model, double w, const SleeperForcePassageOptions& o) {
-  check_inputs(model, o);
+// moving_sleeper_flexibility on checked inputs: the passage calls it once per
+// frequency and checks its inputs once.
+std::vector<Complex> sleeper_flexibility(const soil::TrackSoilModel& model, double w, const SleeperForcePassageOptions& o) {
   const std::size_t nr = o.receivers_m.size();
   const double v = o.speed_m_s, d = o.sleeper_spacing_m;
   double y_min = std::numeric_limits<double>::infinity();
@@ -88,6 +87,13 @@ std::vector<Complex> moving_sleeper_flexibility(const soil::TrackSoilModel& mode
   return h;
 }
 
+}  // namespace
+
+std::vector<Complex> moving_sleeper_flexibility(const soil::TrackSoilModel& model, double w, const SleeperForcePassageOptions& o) {
+  check_inputs(model, o);
+  return sleeper_flexibility(model, w, o);
+}
+
 SleeperForcePassage sleeper_force_passage(const soil::TrackSoilModel& model, std::span<const double> force,
                                           double dt, const SleeperForcePassageOptions& o) {
   check_inputs(model, o);
@@ -116,7 +122,7 @@ SleeperForcePassage sleeper_force_passage(const soil::TrackSoilModel& model, std
     const double w = dw * static_cast<double>(m);
     const double lp = moving_load_low_pass(w / (2 * kPi), o.f_max_hz);
     if (lp == 0) return;
-    const auto h = moving_sleeper_flexibility(model, w, o);
+    const auto h = sleeper_flexibility(model, w, o);
     for (std::size_t j = 0; j < nr; ++j) vel[j][m] = -Complex(0, w) * lp * F[m] * h[j];  // upward: −iω U
     solved[m] = 1;
   });
