@@ -105,6 +105,15 @@ class ConstantOperator {
     fill(M, m_, ms_);
     fill(C, c_, cs_);
     fill(K, k_, ks_);
+    // Which of M, C, K each dense diagonal holds: a track's dampers (pads,
+    // ballast, foundation) sit on 5 of its 11–13 diagonals, and a product
+    // with an empty one adds only a signed zero, so it is not streamed.
+    holds_.assign(offset_.size(), 0);
+    for (std::size_t d = 0; d < offset_.size(); ++d)
+      for (int i = 0; i < n_; ++i) {
+        const std::size_t e = d * static_cast<std::size_t>(n_) + static_cast<std::size_t>(i);
+        holds_[d] = static_cast<unsigned char>(holds_[d] | (m_[e] != 0.0 ? kHoldsM : 0) | (c_[e] != 0.0 ? kHoldsC : 0) | (k_[e] != 0.0 ? kHoldsK : 0));
+      }
     avx2_ = numeric::cpu_has_avx2();
   }
 
@@ -137,8 +146,20 @@ class ConstantOperator {
       const int o = offset_[d], lo = std::max(0, -o), hi = std::min(n_, n_ - o);
       const double* __restrict cd = c_.data() + d * static_cast<std::size_t>(n_);
       const double* __restrict kd = k_.data() + d * static_cast<std::size_t>(n_);
-      for (int i = lo; i < hi; ++i) y[i] -= cd[i] * v[i + o] + kd[i] * q[i + o];
-      if (a != nullptr) {
+      switch (holds_[d] & (kHoldsC | kHoldsK)) {
+        case kHoldsC | kHoldsK:
+          for (int i = lo; i < hi; ++i) y[i] -= cd[i] * v[i + o] + kd[i] * q[i + o];
+          break;
+        case kHoldsK:
+          for (int i = lo; i < hi; ++i) y[i] -= kd[i] * q[i + o];
+          break;
+        case kHoldsC:
+          for (int i = lo; i < hi; ++i) y[i] -= cd[i] * v[i + o];
+          break;
+        default:
+          break;
+      }
+      if (a != nullptr && (holds_[d] & kHoldsM) != 0) {
         const double* __restrict md = m_.data() + d * static_cast<std::size_t>(n_);
         for (int i = lo; i < hi; ++i) y[i] -= md[i] * a[i + o];
       }
@@ -152,8 +173,10 @@ class ConstantOperator {
     diagonal_loops(f, q, v, a, y);
   }
 
+  static constexpr unsigned char kHoldsM = 1, kHoldsC = 2, kHoldsK = 4;
   int n_ = 0;
   bool avx2_ = false;
+  std::vector<unsigned char> holds_;  ///< per dense diagonal: kHolds* of the matrices with an entry there
   std::vector<int> offset_;       ///< j − i of each dense diagonal (entry (i, i + o) at [d n + i] of m_, c_, k_)
   std::vector<double> m_, c_, k_;
   std::vector<int> start_, col_;  ///< the other entries, by rows
