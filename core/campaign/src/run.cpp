@@ -152,7 +152,9 @@ class LocalDistributor final : public CaseDistributor {
            const std::function<void(std::size_t, std::string&&)>& gather) override {
     first();
     std::mutex m;
-    parallel_for(todo.size(), worker_count(threads_, todo.size()), Schedule::interleaved, [&](std::size_t n, int) {
+    // Runs differ in cost (vehicle model, foundation, the first of a point
+    // builds its models): each worker takes the next one when it is free.
+    parallel_for(todo.size(), worker_count(threads_, todo.size()), Schedule::dynamic, [&](std::size_t n, int) {
       std::string record = work(todo[n]);
       std::lock_guard lock(m);
       gather(todo[n], std::move(record));
@@ -328,9 +330,50 @@ class MeasuredProfiles {
   std::map<fs::path, std::shared_ptr<Once<irregularity::RailProfile>>> slots_;
 };
 
+// The random rail samples (kind "fra"), each made once and shared by the
+// cases that ask for the same one: the paired samples of a campaign (seed k
+// on the same stretch in every configuration). The same inputs give the
+// same profile, so a shared one changes no bit. At most `keep` are held (the
+// least recently used goes), so that a long campaign does not grow.
+class RandomProfiles {
+ public:
+  explicit RandomProfiles(std::size_t keep) : keep_(std::max<std::size_t>(keep, 1)) {}
+  irregularity::RailProfile get(const coupled::Problem& problem, const irregularity::IrregularityConfig& c,
+                                const coupled::Options& options, const irregularity::MeasuredProfileReader& read) {
+    if (c.kind != irregularity::IrregularityConfig::Kind::fra) return study::rail_profile_of(problem, &c, options, read);
+    const coupled::ProfileRange r = coupled::profile_range(problem, options);
+    std::string key;
+    auto add = [&](double v) { key += io::format_number(v) + ","; };
+    add(c.fra_class), key += std::to_string(c.seed) + ",";
+    add(c.wavelength_min_m), add(c.wavelength_max_m), add(c.components), add(r.x_begin_m), add(r.x_end_m);
+    for (const auto& d : c.defects) add(d.x_start_m), add(d.length_m), add(d.amplitude_m);
+    std::shared_ptr<Slot> slot;
+    {
+      std::lock_guard lock(m_);
+      auto& s = slots_[key];
+      if (!s) s = std::make_shared<Slot>();
+      s->used = ++clock_;
+      slot = s;
+      while (slots_.size() > keep_)
+        slots_.erase(std::min_element(slots_.begin(), slots_.end(), [](const auto& a, const auto& b) { return a.second->used < b.second->used; }));
+    }
+    return slot->profile.get([&] { return study::rail_profile_of(problem, &c, options, read); });
+  }
+
+ private:
+  struct Slot {
+    Once<irregularity::RailProfile> profile;
+    std::uint64_t used = 0;
+  };
+  std::size_t keep_;
+  std::mutex m_;
+  std::uint64_t clock_ = 0;
+  std::map<std::string, std::shared_ptr<Slot>> slots_;
+};
+
 // Simulation, free field and analysis of case `i`, its files in `dir`: the
 // point's models with the case's rail sample.
-void run_case(const Plan& plan, std::size_t i, PointCache& points, MeasuredProfiles& measured, const fs::path& dir,
+void run_case(const Plan& plan, std::size_t i, PointCache& points, MeasuredProfiles& measured, RandomProfiles& samples, const fs::path& dir,
               FreeFieldModels& models, CaseResult& c, io::SeriesFormat format,
               const std::function<void(double)>& advance) {
   constexpr double kSimulationShare = 0.7;  // of a case's progress bar (the rest: free field)
@@ -347,8 +390,8 @@ void run_case(const Plan& plan, std::size_t i, PointCache& points, MeasuredProfi
   soil::GroundForces forces;
   {
     coupled::Problem problem = *point->problem;
-    problem.profile = study::rail_profile_of(problem, st.irregularity ? &*st.irregularity : nullptr, sim.options,
-                                             [&](const fs::path& f) { return measured.get(f); });
+    if (st.irregularity)
+      problem.profile = samples.get(problem, *st.irregularity, sim.options, [&](const fs::path& f) { return measured.get(f); });
     const coupled::SimulationResult r = study::simulate(st, problem);
     c.simulate_s = seconds_since(t0);
     const auto& tc = st.require_track();
@@ -492,6 +535,9 @@ CampaignResult run_plan(const Plan& plan, const fs::path& folder, const RunOptio
   }
   FreeFieldModels models(options, keep);
   MeasuredProfiles measured(options.read_measured_profile);
+  // Enough for every sample of a configuration to wait for the next
+  // configuration's (the cases run configuration by configuration).
+  RandomProfiles samples(std::max<std::size_t>(64, 2 * static_cast<std::size_t>(std::max(plan.seeds, 0)) + keep));
   std::mutex m;
   std::vector<double> fraction(C, 1.0);  // of each case; the resumed ones are done
   for (std::size_t i : todo) fraction[i] = 0;
@@ -522,7 +568,7 @@ CampaignResult run_plan(const Plan& plan, const fs::path& folder, const RunOptio
             name.starts_with(std::string(kCaseFailure) + ".tmp-"))
           fs::remove(e.path());
       }
-      run_case(plan, i, point_cache, measured, dir, models, c, options.series_format, [&](double f) { advance(i, f, true); });
+      run_case(plan, i, point_cache, measured, samples, dir, models, c, options.series_format, [&](double f) { advance(i, f, true); });
       write_case_marker(dir, case_hash(plan, i, options.free_field), encode_case(c, shows_series(plan, i)));
     } catch (const Error& e) {
       c = CaseResult{};

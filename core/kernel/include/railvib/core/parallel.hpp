@@ -11,13 +11,19 @@
 //                c = ⌈n / workers⌉, in increasing order (for per-worker state
 //                that carries from one item to the next);
 //   interleaved  worker w takes items w, w + workers, w + 2·workers, … (for
-//                items whose cost grows along the range).
+//                items whose cost grows along the range);
+//   dynamic      each worker takes the next item not yet taken, in
+//                increasing order: which worker runs an item depends on
+//                timing, so only for items that share no per-worker state
+//                and whose results do not depend on the order (a campaign's
+//                runs, each of a different cost).
 //
 // body(item, worker) runs on a thread of its own for each worker (on the
 // caller's thread when there is one worker). An exception thrown by a body
 // stops that worker; after every worker has finished, the exception of the
 // lowest-numbered failed worker is rethrown.
 #include <algorithm>
+#include <atomic>
 #include <cstddef>
 #include <exception>
 #include <thread>
@@ -25,7 +31,7 @@
 
 namespace railvib {
 
-enum class Schedule { blocks, interleaved };
+enum class Schedule { blocks, interleaved, dynamic };
 
 /// How many workers to use: `threads` (≤ 0: the hardware's concurrency),
 /// capped so that each gets at least `min_items` of the `items` (and at
@@ -42,9 +48,12 @@ void parallel_for(std::size_t items, int workers, Schedule schedule, Body&& body
   const auto n = static_cast<std::size_t>(workers);
   const std::size_t chunk = (items + n - 1) / n;
   std::vector<std::exception_ptr> errors(n);
+  std::atomic<std::size_t> next{0};
   auto run = [&](std::size_t w) {
     try {
-      if (schedule == Schedule::blocks) {
+      if (schedule == Schedule::dynamic) {
+        for (std::size_t i = next++; i < items; i = next++) body(i, static_cast<int>(w));
+      } else if (schedule == Schedule::blocks) {
         const std::size_t end = std::min(items, (w + 1) * chunk);
         for (std::size_t i = w * chunk; i < end; ++i) body(i, static_cast<int>(w));
       } else {
