@@ -11,10 +11,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <sstream>
+#include <vector>
 
 #include <railvib/campaign/hypothesis.hpp>
 #include <railvib/study/moving_load_study.hpp>
+
+#include "support/cli_runner.hpp"
 
 namespace {
 
@@ -116,4 +120,46 @@ TEST_CASE("decoupling rows: configurations with the same 2.5-D model share one c
   // And the fourth row is another check: its speed ratio differs.
   CHECK(alone.find("v/c_R = 0.5103") != std::string::npos);
   CHECK(alone.find("(250 /") != std::string::npos);
+}
+
+TEST_CASE("decoupling check: kept in a cache folder and read back to the bit, for the same inputs only", "[fast][study_campaign]") {
+  // The report's check costs a tenth of a 10-seed study: a warm run reads it.
+  testing::ScratchDir dir("decoupling-cache");
+  const Study study = load_study(kSource / "examples/thalys-mevergnies/C.toml");
+  campaign::HypothesisOptions o;
+  o.f_max_hz = 40;  // a cheap grid; the cache does not care
+  o.cache_dir = dir.path / "cache";
+  const auto computed = campaign::check_decoupling(study, o);
+  CHECK_FALSE(computed.from_cache);
+  auto files = [&] {
+    std::vector<std::filesystem::path> f;
+    for (const auto& e : std::filesystem::directory_iterator(o.cache_dir)) f.push_back(e.path());
+    return f;
+  };
+  REQUIRE(files().size() == 1);
+  const auto read = campaign::check_decoupling(study, o);
+  CHECK(read.from_cache);
+  // Every number the same double (hexadecimal floating point in the file).
+  CHECK(read.speed_m_s == computed.speed_m_s);
+  CHECK(read.rayleigh_speed_m_s == computed.rayleigh_speed_m_s);
+  CHECK(read.max_difference_percent == computed.max_difference_percent);
+  CHECK(read.receivers_m == computed.receivers_m);
+  CHECK(read.ppv_coupled_m_s == computed.ppv_coupled_m_s);
+  CHECK(read.ppv_decoupled_m_s == computed.ppv_decoupled_m_s);
+  // Another input (the speed, the band) is another check, in a file of its own.
+  const Study faster = load_study(kSource / "examples/thalys-mevergnies/C.toml", {"vehicle.speed_kmh=320"});
+  const auto other = campaign::check_decoupling(faster, o);
+  CHECK_FALSE(other.from_cache);
+  CHECK(other.speed_m_s != computed.speed_m_s);
+  o.f_max_hz = 30;
+  CHECK_FALSE(campaign::check_decoupling(study, o).from_cache);
+  CHECK(files().size() == 3);
+  // A damaged file (cut short) is not used: the check is computed again,
+  // with the same numbers, and the file made whole.
+  o.f_max_hz = 40;
+  for (const auto& f : files()) std::filesystem::resize_file(f, std::filesystem::file_size(f) - 5);
+  const auto again = campaign::check_decoupling(study, o);
+  CHECK_FALSE(again.from_cache);
+  CHECK(again.ppv_coupled_m_s == computed.ppv_coupled_m_s);
+  CHECK(campaign::check_decoupling(study, o).from_cache);
 }

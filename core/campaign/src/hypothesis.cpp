@@ -1,18 +1,26 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include <railvib/campaign/hypothesis.hpp>
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <complex>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <functional>
 #include <numbers>
 #include <ostream>
+#include <sstream>
 
 #include <railvib/analysis/fft.hpp>
 #include <railvib/campaign/report.hpp>
 #include <railvib/core/error.hpp>
 #include <railvib/core/parallel.hpp>
 #include <railvib/study/moving_load_study.hpp>
+#include <railvib/version.hpp>
 
 namespace railvib::campaign {
 
@@ -84,6 +92,112 @@ HypothesisCheck check_setup(propagation::MovingLoadSetup setup, const Study& stu
   return r;
 }
 
+// Everything a check's numbers depend on (its thread count aside: the
+// wavenumbers are independent), exactly: the file name hashes it and the
+// file begins with it, so a file is used only for the very same inputs.
+std::string cache_key(const propagation::MovingLoadSetup& s, const HypothesisOptions& o) {
+  std::ostringstream k;
+  k.precision(17);
+  const auto& m = s.model;
+  const auto& t = m.track;
+  k << "railvib " << kVersion << " decoupling check, format 1\nf_max " << o.f_max_hz << "\ntrack " << t.bending_stiffness_nm2 << ' '
+    << t.rail_mass_kg_m << ' ' << t.pad_stiffness_n_m2 << ' ' << t.pad_damping_ns_m2 << ' ' << t.sleeper_mass_kg_m << ' '
+    << t.ballast_stiffness_n_m2 << ' ' << t.ballast_damping_ns_m2 << "\nlayers";
+  for (const auto& l : m.soil) k << ' ' << l.thickness_m << ' ' << l.E_pa << ' ' << l.nu << ' ' << l.rho_kg_m3 << ' ' << l.damping;
+  k << "\nbed " << m.bed.rigid << ' ' << m.bed.stiffness_n_m2 << ' ' << m.bed.damping_ns_m2 << ' ' << m.bed.mass_kg_m2 << "\nstrip "
+    << m.strip_width_m << ' ' << static_cast<int>(m.strip) << ' ' << m.tolerance << "\naxles";
+  for (const auto& a : s.axles) k << ' ' << a.position_m << ' ' << a.load_n;
+  const auto& p = s.options;
+  k << "\nspeed " << p.speed_m_s << "\ngrid " << p.wavenumbers << ' ' << p.window_m << ' ' << p.clearance_m << "\nreceivers";
+  for (double y : p.receivers_m) k << ' ' << y;
+  k << "\nrayleigh " << s.rayleigh_speed_m_s << "\n--\n";
+  return k.str();
+}
+
+std::filesystem::path cache_file(const std::filesystem::path& dir, const std::string& key) {
+  char name[48];
+  std::snprintf(name, sizeof name, "decoupling-%016zx.txt", std::hash<std::string>{}(key));
+  return dir / name;
+}
+
+// The numbers as hexadecimal floating point: read back to the bit.
+void put(std::ostream& out, double x) {
+  char b[40];
+  std::snprintf(b, sizeof b, "%a\n", x);
+  out << b;
+}
+
+bool get(std::istream& in, double& x) {
+  std::string w;
+  if (!(in >> w)) return false;
+  char* end = nullptr;
+  x = std::strtod(w.c_str(), &end);
+  return end == w.c_str() + w.size();
+}
+
+bool read_check(const std::filesystem::path& file, const std::string& key, HypothesisCheck& c) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) return false;
+  std::string stored(key.size(), '\0');
+  in.read(stored.data(), static_cast<std::streamsize>(stored.size()));
+  if (!in || stored != key) return false;
+  HypothesisCheck r;
+  double n = 0;
+  if (!get(in, r.speed_m_s) || !get(in, r.rayleigh_speed_m_s) || !get(in, r.max_difference_percent) || !get(in, n)) return false;
+  if (!(n >= 0 && n <= 1e6)) return false;
+  for (auto* v : {&r.receivers_m, &r.ppv_coupled_m_s, &r.ppv_decoupled_m_s}) {
+    v->resize(static_cast<std::size_t>(n));
+    for (double& x : *v)
+      if (!get(in, x)) return false;
+  }
+  std::string end, rest;
+  if (!(in >> end) || end != "end" || in >> rest) return false;
+  c = std::move(r);
+  return true;
+}
+
+// Written whole or not at all (a temporary file renamed); a cache that
+// cannot be written costs only the time of the next check.
+void write_check(const std::filesystem::path& file, const std::string& key, const HypothesisCheck& c) {
+  std::error_code ec;
+  std::filesystem::create_directories(file.parent_path(), ec);
+  auto tmp = file;
+  tmp += ".partial-" + std::to_string(::getpid());
+  {
+    std::ofstream out(tmp, std::ios::binary);
+    out << key;
+    for (double x : {c.speed_m_s, c.rayleigh_speed_m_s, c.max_difference_percent, static_cast<double>(c.receivers_m.size())}) put(out, x);
+    for (const auto* v : {&c.receivers_m, &c.ppv_coupled_m_s, &c.ppv_decoupled_m_s})
+      for (double x : *v) put(out, x);
+    out << "end\n";  // a file cut short lacks it
+    if (!out) {
+      out.close();
+      std::filesystem::remove(tmp, ec);
+      return;
+    }
+  }
+  std::filesystem::rename(tmp, file, ec);
+  if (ec) std::filesystem::remove(tmp, ec);
+}
+
+// The check of a setup, from the cache folder when it holds it (and into
+// it when not).
+HypothesisCheck cached_check(const propagation::MovingLoadSetup& setup, const Study& study, const HypothesisOptions& o) {
+  if (o.cache_dir.empty()) return check_setup(setup, study, o);
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::string key = cache_key(setup, o);
+  const auto file = cache_file(o.cache_dir, key);
+  HypothesisCheck c;
+  if (read_check(file, key, c)) {
+    c.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    c.from_cache = true;
+    return c;
+  }
+  c = check_setup(setup, study, o);
+  write_check(file, key, c);
+  return c;
+}
+
 // The check of each study, each distinct moving-load model computed once:
 // the check reads only the track, soil, axles and options of the 2.5-D model
 // (not [foundation] when there is a [soil], nor the vehicle model beyond its
@@ -96,7 +210,7 @@ class DecouplingChecks {
     auto setup = propagation::moving_load_setup(study);
     for (const auto& [input, check] : done_)
       if (input.model == setup.model && input.axles == setup.axles && input.options == setup.options) return check;
-    HypothesisCheck c = check_setup(setup, study, o_);
+    HypothesisCheck c = cached_check(setup, study, o_);
     done_.emplace_back(std::move(setup), c);
     return c;
   }
@@ -109,7 +223,7 @@ class DecouplingChecks {
 }  // namespace
 
 HypothesisCheck check_decoupling(const Study& study, const HypothesisOptions& o) {
-  return check_setup(propagation::moving_load_setup(study), study, o);
+  return cached_check(propagation::moving_load_setup(study), study, o);
 }
 
 void decoupling_rows(std::ostream& md, const Plan& plan, const std::map<std::size_t, Study>& studies,

@@ -329,7 +329,8 @@ Figure fig18(const Plan& p, const std::vector<MetricRow>& rows, const Shown& r, 
   return {"fig18_attenuation", "PPV and KB_Fmax against distance with their fits (Fig. 18)", gp.str()};
 }
 
-void findings_table(std::ostream& md, const Plan& p, const std::vector<MetricRow>& rows, const Shown& r) {
+void findings_table(std::ostream& md, const Plan& p, const std::vector<MetricRow>& rows, const Shown& r,
+                    const HypothesisOptions& decoupling) {
   const std::size_t main = p.configurations.size() - 1;
   const std::string mn = p.configurations[main].name, ref = p.configurations[p.reference].name;
   const auto& c = r(p, shown(p, main, false));
@@ -389,7 +390,7 @@ void findings_table(std::ostream& md, const Plan& p, const std::vector<MetricRow
        << (se_k ? ", fit se " + report_number(se_k->summary.mean) : "") << " | " << spread(find_metric(rows, "kb_exponent", mn, 0, true)) << " |";
     row_end(near_absolute(nk, 0.5, 0.1, ""));
   }
-  decoupling_rows(md, p, r.studies, [](const std::string& w) { std::cerr << "railvib study: warning: " << w << "\n"; });
+  decoupling_rows(md, p, r.studies, [](const std::string& w) { std::cerr << "railvib study: warning: " << w << "\n"; }, decoupling);
   md << "\nTolerances: f_c ±5 % (the paper's 4.5 Hz has two digits, and its speed is quoted as about 300 km/h); "
         "f_a ± f_c/2 (the force spectrum has lines only at multiples of f_c, so the f_a lobe is located to half a line spacing); "
         "f_a/2 suppressed: ≤ 0.1 of the largest f_c line (−20 dB); the configuration differences by the magnitude of their mean, "

@@ -244,7 +244,9 @@ void write_report(const Plan& p, const CampaignResult& run, const fs::path& fold
     for (std::size_t i : failed_cases) md << " `" << p.cases[i].folder << "`";
     md << ".\n\n";
   }
-  findings_table(md, p, rows, r);
+  HypothesisOptions decoupling;
+  decoupling.cache_dir = o.cache_dir;
+  findings_table(md, p, rows, r, decoupling);
   measured_section(md, p, measured);
   parameter_table(md, p, r, o);
   md << "## Statistics (first sweep point)\n\n| metric | configuration | rail | n | mean | sd | min | max |\n|---|---|---|---|---|---|---|---|\n";

@@ -166,6 +166,8 @@ Figure fig13b(const Plan& p, const Shown& r, const fs::path& dir);
 Figure fig14(const Plan& p, const Shown& r, const fs::path& dir);
 std::vector<Figure> fig15_17(const Plan& p, const Shown& r, const fs::path& dir);
 Figure fig18(const Plan& p, const std::vector<MetricRow>& rows, const Shown& r, const fs::path& dir);
-void findings_table(std::ostream& md, const Plan& p, const std::vector<MetricRow>& rows, const Shown& r);
+/// `decoupling`: the options of its decoupling-hypothesis rows (hypothesis.hpp).
+void findings_table(std::ostream& md, const Plan& p, const std::vector<MetricRow>& rows, const Shown& r,
+                    const HypothesisOptions& decoupling);
 
 }  // namespace railvib::campaign::report_detail

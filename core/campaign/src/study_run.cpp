@@ -53,6 +53,7 @@ StudyRunSummary run_study(const std::filesystem::path& file, const std::filesyst
   ro.free_field = options.run.free_field;
   ro.warn = options.warn;
   ro.measured = std::move(measured);
+  ro.cache_dir = options.run.cache_dir;
   if (options.plots && !ro.plots && options.warn) options.warn("gnuplot not found: figures written as CSV and scripts only");
   std::vector<CampaignResult::Stage> timings{{"read and check the plan", plan_s}};
   // The campaign (or study) file as read, with --set applied when it is a

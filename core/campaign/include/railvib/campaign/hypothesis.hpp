@@ -14,6 +14,7 @@
 // not the finite track of `freefield --synthetic --rigid-subgrade`, whose
 // axles stepping onto its first sleeper radiate more than the passage
 // itself at Mévergnies (docs/moving-load.md).
+#include <filesystem>
 #include <functional>
 #include <iosfwd>
 #include <map>
@@ -30,6 +31,11 @@ struct HypothesisOptions {
   double f_max_hz = 80;           ///< both routes' low-pass (quasi-static field; keeps the check cheap)
   double threshold_percent = 10;  ///< a larger PPV difference warns
   int threads = 0;                ///< ≤ 0: hardware concurrency
+  /// A folder where each check is kept (decoupling-<hash>.txt, its inputs
+  /// written out in full at its head) and read back when the same inputs
+  /// come again, to the bit; empty: always computed. `railvib study` uses
+  /// the soil cache (default_cache_dir; --no-cache: none).
+  std::filesystem::path cache_dir{};
 };
 
 struct HypothesisCheck {
@@ -39,6 +45,7 @@ struct HypothesisCheck {
   std::vector<double> ppv_coupled_m_s, ppv_decoupled_m_s;
   double max_difference_percent = 0;  ///< max over receivers of |coupled − decoupled| / decoupled
   double seconds = 0;                 ///< wall time of the check
+  bool from_cache = false;            ///< read from HypothesisOptions::cache_dir
   [[nodiscard]] double speed_ratio() const { return speed_m_s / rayleigh_speed_m_s; }
 };
 

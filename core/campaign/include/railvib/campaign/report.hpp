@@ -31,6 +31,10 @@ struct ReportOptions {
   std::function<void(const std::string&)> warn{};
   /// A block under the title: how the run was made (io::provenance_markdown).
   std::string provenance_markdown{};
+  /// Where the decoupling check of the findings is kept and read back
+  /// (HypothesisOptions::cache_dir; the soil cache in `railvib study`);
+  /// empty: computed every time.
+  std::filesystem::path cache_dir{};
 };
 
 /// Writes every file above. `timings` are extra stage timings to list
