@@ -21,6 +21,14 @@ void add_study_options(po::options_description& options, po::positional_options_
   positional.add("study", 1);
 }
 
+StudyCommand::StudyCommand(const char* default_output) { add_study_options(options, positional, args, default_output); }
+
+bool StudyCommand::parse(int argc, char** argv, const std::string& usage, const std::string& description) {
+  return cli::parse(argc, argv, usage, description, options, positional);
+}
+
+Study StudyCommand::load() const { return load_study(args.study, args.overrides); }
+
 void add_format_option(po::options_description& options, io::SeriesFormat& format) {
   options.add_options()("format", po::value<std::string>()->default_value("csv")->notifier([&format](const std::string& v) {
     const auto f = io::parse_series_format(v);

@@ -12,6 +12,7 @@
 
 #include <railvib/io/output_dir.hpp>
 #include <railvib/io/run_output.hpp>
+#include <railvib/study/study.hpp>
 
 namespace railvib::cli {
 
@@ -34,6 +35,20 @@ struct StudyArgs {
 /// Adds STUDY (positional), -o/--output and --set to `options`.
 void add_study_options(po::options_description& options, po::positional_options_description& positional,
                        StudyArgs& args, const char* default_output);
+
+/// A command that reads one study file: STUDY, -o/--output and --set
+/// (add_study_options) first, then the command's own options, added to
+/// `options` before parse().
+struct StudyCommand {
+  explicit StudyCommand(const char* default_output);
+  po::options_description options{"options"};
+  po::positional_options_description positional;
+  StudyArgs args;
+  /// As cli::parse: false after printing help; throws po::error on a usage error.
+  bool parse(int argc, char** argv, const std::string& usage, const std::string& description);
+  /// The study with its --set overrides.
+  [[nodiscard]] Study load() const;
+};
 
 /// Adds --format csv|npz: the file format of the time series a command
 /// writes (docs/outputs.md); `format` is set to the choice, csv by default.

@@ -23,9 +23,7 @@
 namespace railvib::cli {
 
 int run_freefield(int argc, char** argv) {
-  po::options_description options("options");
-  po::positional_options_description positional;
-  StudyArgs args;
+  StudyCommand cmd("freefield-out");
   std::filesystem::path forces_file, axles_file;
   bool synthetic = false, abaqus = false, rigid_subgrade = false;
   // The --synthetic passage's settings, unset until given: one given with
@@ -34,9 +32,8 @@ int run_freefield(int argc, char** argv) {
   auto into = [](std::optional<double>& o) { return po::value<double>()->notifier([&o](double v) { o = v; }); };
   propagation::FreeFieldOptions ff;
   io::SeriesFormat format = io::SeriesFormat::csv;
-  add_study_options(options, positional, args, "freefield-out");
-  add_format_option(options, format);
-  options.add_options()
+  add_format_option(cmd.options, format);
+  cmd.options.add_options()
     ("forces", po::value<std::filesystem::path>(&forces_file), "ground_forces.csv or .npz (time_s, sleeper_<index>; N, positive downward)")
     ("synthetic", po::bool_switch(&synthetic), "use a quasi-static moving-load passage (the track's static influence line on its foundation) instead of --forces")
     ("rigid-subgrade", po::bool_switch(&rigid_subgrade), "with --synthetic: the influence line of the track on a rigid subgrade instead of on the study's foundation (docs/soil.md)")
@@ -48,14 +45,13 @@ int run_freefield(int argc, char** argv) {
     ("impulse-duration", po::value<double>(&ff.impulse_s)->default_value(2.0), "assumed soil impulse-response length [s] (padding, coarse grid)")
     ("abaqus", po::bool_switch(&abaqus), "also export the forces: ground_forces.csv (.npz with --format npz) and ground_forces_abaqus.inp")
     ("threads", po::value<int>(&ff.threads)->default_value(0), "worker threads (0: all cores)");
-  if (!parse(argc, argv, "railvib freefield STUDY (--forces FILE.csv|FILE.npz | --synthetic) [-o DIR] [--format csv|npz] [--set key=value]...",
-             "Vertical ground velocity at the [soil] receivers (m from the track centre line,\n"
-             "abreast of the central sleeper) from per-sleeper ground forces: FFT, soil transfer\n"
-             "functions from every sleeper footprint ([track.sleeper] length, width), sum, inverse FFT.\n"
-             "Writes ground_velocity.csv (time_s, receiver_<d>m; m/s, upward), metrics.csv\n"
-             "(receiver_m, ppv_m_s, kb_fmax) and attenuation.csv (power-law fits y = A d^-n);\n"
-             "with --format npz, ground_velocity.npz (the same columns as float64 arrays).",
-             options, positional)) {
+  if (!cmd.parse(argc, argv, "railvib freefield STUDY (--forces FILE.csv|FILE.npz | --synthetic) [-o DIR] [--format csv|npz] [--set key=value]...",
+                 "Vertical ground velocity at the [soil] receivers (m from the track centre line,\n"
+                 "abreast of the central sleeper) from per-sleeper ground forces: FFT, soil transfer\n"
+                 "functions from every sleeper footprint ([track.sleeper] length, width), sum, inverse FFT.\n"
+                 "Writes ground_velocity.csv (time_s, receiver_<d>m; m/s, upward), metrics.csv\n"
+                 "(receiver_m, ppv_m_s, kb_fmax) and attenuation.csv (power-law fits y = A d^-n);\n"
+                 "with --format npz, ground_velocity.npz (the same columns as float64 arrays).")) {
     return 0;
   }
   if (synthetic == !forces_file.empty()) throw po::error("give exactly one of --forces FILE and --synthetic");
@@ -68,7 +64,7 @@ int run_freefield(int argc, char** argv) {
       throw po::error(std::string(name) + " only applies with --synthetic (with --forces the forces' own time axis is used)");
   }
   const double speed_kmh = speed_given.value_or(300), dt = dt_given.value_or(1e-3), duration = duration_given.value_or(0);
-  const Study study = load_study(args.study, args.overrides);
+  const Study study = cmd.load();
   const auto& tc = study.require_track();
   const propagation::Site site = study::site_of(study);
   const auto& sc = study.require_soil();
@@ -111,7 +107,7 @@ int run_freefield(int argc, char** argv) {
   const auto r = propagation::free_field_velocity(forces, site, ff);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
-  io::OutputDir out(args.output);
+  io::OutputDir out(cmd.args.output);
   io::write_ground_velocity(out.file(io::series_file("ground_velocity", format)), r.time_s, sc.receivers_m, r.velocity_m_s);
   const auto m = analysis::receiver_metrics(sc.receivers_m, r.velocity_m_s, forces.dt_s());
   for (std::size_t j = 0; j < r.velocity_m_s.size(); ++j)

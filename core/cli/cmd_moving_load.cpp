@@ -65,41 +65,37 @@ int moving_load_from_forces(const Study& study, const propagation::MovingLoadSet
                             io::SeriesFormat format, const std::filesystem::path& output);
 
 int run_moving_load(int argc, char** argv) {
-  po::options_description options("options");
-  po::positional_options_description positional;
-  StudyArgs args;
+  StudyCommand cmd("moving-load-out");
   std::string speeds_text;
   int threads = 0;
   io::SeriesFormat format = io::SeriesFormat::csv;
   std::filesystem::path forces_file;
   int sleeper = -1;
   bool discrete = false;
-  add_study_options(options, positional, args, "moving-load-out");
-  add_format_option(options, format);
-  options.add_options()
+  add_format_option(cmd.options, format);
+  cmd.options.add_options()
     ("speeds-kmh", po::value<std::string>(&speeds_text), "LO:HI:N: one passage per speed, writes critical_speed.csv and critical_speed.png instead of the time series")
     ("threads", po::value<int>(&threads)->default_value(0), "worker threads over wavenumbers (0: all cores)")
     ("forces", po::value<std::filesystem::path>(&forces_file), "ground_forces.csv (or .npz) of a simulate run: one sleeper's force applied to every sleeper of an unbounded track on the [soil] (decoupled route without track ends); writes ground_velocity and metrics.csv")
     ("sleeper", po::value<int>(&sleeper), "with --forces: the sleeper column to use (default: the central one)")
     ("discrete", po::bool_switch(&discrete), "with --forces: the sleepers at their positions instead of smeared");
-  if (!parse(argc, argv, "railvib moving-load STUDY [-o DIR] [--speeds-kmh LO:HI:N | --forces ground_forces.csv] [--format csv|npz] [--set key=value]...",
-             "The infinite track (rail, pads, sleepers smeared, ballast) on the study's layered [soil]\n"
-             "through a strip the sleeper length wide (or, without [soil], on a Winkler [foundation]),\n"
-             "in the frequency-wavenumber domain, under the train's axle loads moving at constant speed\n"
-             "(up to 1500 km/h). Options in [moving_load] (docs/study-file.md). Writes\n"
-             "rail_displacement.csv (time_s, displacement_m; positive down), ground_velocity.csv\n"
-             "(time_s, receiver_<d>m; m/s, upward) and metrics.csv (receiver_m, ppv_m_s, kb_fmax);\n"
-             "with --format npz, the two time series as .npz (float64 arrays, same columns);\n"
-             "with --speeds-kmh, critical_speed.csv (speed_kmh, rail_displacement_max_m,\n"
-             "ppv_<d>m_m_s...) and critical_speed.png with the top layer's Rayleigh speed marked;\n"
-             "with --forces, the ground velocity of one sleeper's force on every sleeper (no track ends).\n"
-             "With [moving_load] dynamic = true, first runs the study's simulation (as `simulate`)\n"
-             "and applies its wheel-rail contact forces as moving loads of varying amplitude.",
-             options, positional)) {
+  if (!cmd.parse(argc, argv, "railvib moving-load STUDY [-o DIR] [--speeds-kmh LO:HI:N | --forces ground_forces.csv] [--format csv|npz] [--set key=value]...",
+                 "The infinite track (rail, pads, sleepers smeared, ballast) on the study's layered [soil]\n"
+                 "through a strip the sleeper length wide (or, without [soil], on a Winkler [foundation]),\n"
+                 "in the frequency-wavenumber domain, under the train's axle loads moving at constant speed\n"
+                 "(up to 1500 km/h). Options in [moving_load] (docs/study-file.md). Writes\n"
+                 "rail_displacement.csv (time_s, displacement_m; positive down), ground_velocity.csv\n"
+                 "(time_s, receiver_<d>m; m/s, upward) and metrics.csv (receiver_m, ppv_m_s, kb_fmax);\n"
+                 "with --format npz, the two time series as .npz (float64 arrays, same columns);\n"
+                 "with --speeds-kmh, critical_speed.csv (speed_kmh, rail_displacement_max_m,\n"
+                 "ppv_<d>m_m_s...) and critical_speed.png with the top layer's Rayleigh speed marked;\n"
+                 "with --forces, the ground velocity of one sleeper's force on every sleeper (no track ends).\n"
+                 "With [moving_load] dynamic = true, first runs the study's simulation (as `simulate`)\n"
+                 "and applies its wheel-rail contact forces as moving loads of varying amplitude.")) {
     return 0;
   }
   const std::vector<double> speeds = speeds_text.empty() ? std::vector<double>{} : parse_speeds(speeds_text);
-  const Study study = load_study(args.study, args.overrides);
+  const Study study = cmd.load();
   propagation::MovingLoadSetup setup = propagation::moving_load_setup(study);
   setup.options.threads = threads;
   const auto& receivers = setup.options.receivers_m;
@@ -115,7 +111,7 @@ int run_moving_load(int argc, char** argv) {
   if (!forces_file.empty()) {
     if (!speeds.empty()) throw po::error("--forces and --speeds-kmh exclude each other");
     if (setup.dynamic) throw po::error("--forces applies a given sleeper force: it excludes [moving_load] dynamic = true");
-    return moving_load_from_forces(study, setup, forces_file, sleeper, discrete, format, args.output);
+    return moving_load_from_forces(study, setup, forces_file, sleeper, discrete, format, cmd.args.output);
   }
   if (!speeds.empty()) {
     std::vector<double> v;
@@ -124,7 +120,7 @@ int run_moving_load(int argc, char** argv) {
       v.push_back(s / 3.6);
     }
     const auto curve = propagation::critical_speed_curve(setup.model, setup.axles, setup.options, v);
-    io::OutputDir out(args.output);
+    io::OutputDir out(cmd.args.output);
     std::vector<std::string> header{"speed_kmh", "rail_displacement_max_m"};
     for (double d : receivers) header.push_back("ppv_" + io::format_number(d) + "m_m_s");
     io::CsvWriter csv(out.file("critical_speed.csv"), header);
@@ -158,7 +154,7 @@ int run_moving_load(int argc, char** argv) {
   } else {
     r = propagation::moving_load_response(setup.model, setup.axles, setup.options);
   }
-  io::OutputDir out(args.output);
+  io::OutputDir out(cmd.args.output);
   io::write_table(out.file(io::series_file("rail_displacement", format)), {"time_s", "displacement_m"}, {r.time_s, r.rail_displacement_m});
   double rail_max = 0;
   for (double u : r.rail_displacement_m) rail_max = std::max(rail_max, std::abs(u));

@@ -38,28 +38,24 @@ std::string plot_script(const std::string& title) {
 }  // namespace
 
 int run_receptance(int argc, char** argv) {
-  po::options_description options("options");
-  po::positional_options_description positional;
-  StudyArgs args;
+  StudyCommand cmd("receptance-out");
   int threads = 0;
   bool plot = true;
-  add_study_options(options, positional, args, "receptance-out");
-  options.add_options()
+  cmd.options.add_options()
     ("threads", po::value<int>(&threads)->default_value(0), "worker threads (0: all cores when it pays)")
     ("no-plot", po::bool_switch()->notifier([&](bool v) { plot = !v; }), "skip the PNG plot");
-  if (!parse(argc, argv, "railvib receptance STUDY [-o DIR] [--set key=value]...",
-             "Direct and cross receptance of the track (force on the rail above the central\n"
-             "sleeper; cross: displacement above the next sleeper), f_min..f_max of [receptance].\n"
-             "Writes receptance.csv (m/N, complex, e^{+i w t}) and receptance.png.",
-             options, positional)) {
+  if (!cmd.parse(argc, argv, "railvib receptance STUDY [-o DIR] [--set key=value]...",
+                 "Direct and cross receptance of the track (force on the rail above the central\n"
+                 "sleeper; cross: displacement above the next sleeper), f_min..f_max of [receptance].\n"
+                 "Writes receptance.csv (m/N, complex, e^{+i w t}) and receptance.png.")) {
     return 0;
   }
-  const Study study = load_study(args.study, args.overrides);
+  const Study study = cmd.load();
   const track::TrackModel model(study.require_track(), study.require_foundation());
   const auto f = study.require_receptance().frequencies_hz();
   const track::Receptance r = track::track_receptance(model, f, threads);
 
-  io::OutputDir out(args.output);
+  io::OutputDir out(cmd.args.output);
   io::write_receptance(out.file("receptance.csv"), f, r);
   if (plot) cli::plot(out, "receptance", "receptance", plot_script(study.title + " - " + study.foundation->model + " foundation"));
   out.commit();

@@ -32,29 +32,25 @@ std::string plot_script(const std::string& title, int central_sleeper) {
 }  // namespace
 
 int run_simulate(int argc, char** argv) {
-  po::options_description options("options");
-  po::positional_options_description positional;
-  StudyArgs args;
+  StudyCommand cmd("simulate-out");
   bool plot = true;
   io::SeriesFormat format = io::SeriesFormat::csv;
-  add_study_options(options, positional, args, "simulate-out");
-  add_format_option(options, format);
-  options.add_options()("no-plot", po::bool_switch()->notifier([&](bool v) { plot = !v; }), "skip the PNG plot (none with --format npz)");
-  if (!parse(argc, argv, "railvib simulate STUDY [-o DIR] [--format csv|npz] [--set key=value]...",
-             "Coupled vehicle/track simulation: static equilibrium under gravity, then time\n"
-             "integration with the [simulation] integrator plugin, the vehicle of [vehicle]\n"
-             "riding at speed_kmh over the [track] on its [foundation] and the rail profile of\n"
-             "[irregularity]. Writes ground_forces.csv (N, positive downward, one column per\n"
-             "sleeper), contact_forces.csv (N, one column per wheelset, leading first) and\n"
-             "simulation.png; with --format npz, ground_forces.npz and contact_forces.npz (the same\n"
-             "columns as float64 arrays) and no plot.",
-             options, positional)) {
+  add_format_option(cmd.options, format);
+  cmd.options.add_options()("no-plot", po::bool_switch()->notifier([&](bool v) { plot = !v; }), "skip the PNG plot (none with --format npz)");
+  if (!cmd.parse(argc, argv, "railvib simulate STUDY [-o DIR] [--format csv|npz] [--set key=value]...",
+                 "Coupled vehicle/track simulation: static equilibrium under gravity, then time\n"
+                 "integration with the [simulation] integrator plugin, the vehicle of [vehicle]\n"
+                 "riding at speed_kmh over the [track] on its [foundation] and the rail profile of\n"
+                 "[irregularity]. Writes ground_forces.csv (N, positive downward, one column per\n"
+                 "sleeper), contact_forces.csv (N, one column per wheelset, leading first) and\n"
+                 "simulation.png; with --format npz, ground_forces.npz and contact_forces.npz (the same\n"
+                 "columns as float64 arrays) and no plot.")) {
     return 0;
   }
-  const Study study = load_study(args.study, args.overrides);
+  const Study study = cmd.load();
   const coupled::SimulationResult r = coupled::simulate(study);
 
-  io::OutputDir out(args.output);
+  io::OutputDir out(cmd.args.output);
   io::write_time_table(out.file(io::series_file("ground_forces", format)), "sleeper_", r.time_s, r.ground_force_n);
   io::write_time_table(out.file(io::series_file("contact_forces", format)), "wheelset_", r.time_s, r.contact_force_n);
   // gnuplot reads the CSV files only.

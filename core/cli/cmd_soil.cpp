@@ -19,22 +19,18 @@
 namespace railvib::cli {
 
 int run_soil(int argc, char** argv) {
-  po::options_description options("options");
-  po::positional_options_description positional;
-  StudyArgs args;
+  StudyCommand cmd("soil-out");
   int threads = 0;
-  add_study_options(options, positional, args, "soil-out");
-  options.add_options()("threads", po::value<int>(&threads)->default_value(0), "worker threads (0: all cores)");
-  if (!parse(argc, argv, "railvib soil STUDY [-o DIR] [--set key=value]...",
-             "Vertical surface displacement of the [soil] layers per unit vertical point load\n"
-             "(m/N, positive in the direction of the load, e^{+i w t}) at greens_frequencies x\n"
-             "greens_distances. Writes greens.csv: frequency_hz,distance_m,uz_re,uz_im.\n"
-             "With [foundation] model = \"impedance-fitted\" it also writes clm_fit.csv\n"
-             "(parameter,value) and clm_fit.toml (a [foundation] section for the \"clm\" plugin).",
-             options, positional)) {
+  cmd.options.add_options()("threads", po::value<int>(&threads)->default_value(0), "worker threads (0: all cores)");
+  if (!cmd.parse(argc, argv, "railvib soil STUDY [-o DIR] [--set key=value]...",
+                 "Vertical surface displacement of the [soil] layers per unit vertical point load\n"
+                 "(m/N, positive in the direction of the load, e^{+i w t}) at greens_frequencies x\n"
+                 "greens_distances. Writes greens.csv: frequency_hz,distance_m,uz_re,uz_im.\n"
+                 "With [foundation] model = \"impedance-fitted\" it also writes clm_fit.csv\n"
+                 "(parameter,value) and clm_fit.toml (a [foundation] section for the \"clm\" plugin).")) {
     return 0;
   }
-  const Study study = load_study(args.study, args.overrides);
+  const Study study = cmd.load();
   const auto& soil = study.require_soil();
   if (soil.greens_frequencies_hz.empty()) throw InputError(soil.where, "soil.greens_frequencies", "missing: `railvib soil` needs the frequency grid");
   if (soil.greens_distances_m.empty()) throw InputError(soil.where, "soil.greens_distances", "missing: `railvib soil` needs the distance grid");
@@ -43,7 +39,7 @@ int run_soil(int argc, char** argv) {
   const auto& r = soil.greens_distances_m;
   const auto u = soil::point_greens_table(soil.layers, f, r, threads);
 
-  io::OutputDir out(args.output);
+  io::OutputDir out(cmd.args.output);
   io::CsvWriter csv(out.file("greens.csv"), {"frequency_hz", "distance_m", "uz_re", "uz_im"});
   for (std::size_t i = 0; i < f.size(); ++i) {
     for (std::size_t j = 0; j < r.size(); ++j) {

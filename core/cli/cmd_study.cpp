@@ -110,16 +110,13 @@ class ProgressBar {
 }  // namespace
 
 int run_study(int argc, char** argv) {
-  po::options_description options("options");
-  po::positional_options_description positional;
-  StudyArgs args;
+  StudyCommand cmd("study-out");
   bool quiet = false, no_plot = false, no_cache = false;
   std::filesystem::path resume, measured;
   int seeds = 0;
   campaign::RunOptions run;
-  add_study_options(options, positional, args, "study-out");
-  add_format_option(options, run.series_format);
-  options.add_options()
+  add_format_option(cmd.options, run.series_format);
+  cmd.options.add_options()
     ("threads", po::value<int>(&run.threads)->default_value(0), "runs at once (0: all cores; RAILVIB_THREADS if set); the results do not depend on it")
     ("f-max", po::value<double>(&run.free_field.f_max_hz)->default_value(250), "free field: highest frequency [Hz]")
     ("impulse-duration", po::value<double>(&run.free_field.impulse_s)->default_value(2.0), "free field: assumed soil impulse-response length [s]")
@@ -130,21 +127,20 @@ int run_study(int argc, char** argv) {
     ("no-plot", po::bool_switch(&no_plot), "write the figure CSVs and scripts but do not run gnuplot")
     ("measured", po::value<std::filesystem::path>(&measured),
      "folder of measured records, receiver_<d>m.csv (time_s,velocity_m_s) per receiver: resampled, aligned and set beside the simulation in report.md");
-  if (!parse(argc, argv, "railvib study STUDY [-o DIR | --resume DIR] [--set key=value]... [--threads N] [--format csv|npz] [--quiet]\n"
-             "       mpirun -np N railvib study STUDY -o DIR ...   (docs/mpi.md)",
-             "The paper's chain for every configuration of a campaign file (or one study file):\n"
-             "receptance, simulation, free field at the receivers and analysis, on `seeds`\n"
-             "irregularity samples plus a smooth rail, over any [sweep]. Writes DIR/<configuration>/\n"
-             "(the files of `railvib receptance`, `simulate` and `freefield`; their time series as\n"
-             ".npz with --format npz), statistics.csv,\n"
-             "summary.csv, figures/ and report.md. --set applies to every configuration's study.\n"
-             "A run that fails is listed in summary.csv (status, error), the others go on, and the\n"
-             "exit code is 3. Under mpirun the runs are shared among the ranks. See docs/study.md, docs/mpi.md.",
-             options, positional)) {
+  if (!cmd.parse(argc, argv, "railvib study STUDY [-o DIR | --resume DIR] [--set key=value]... [--threads N] [--format csv|npz] [--quiet]\n"
+                 "       mpirun -np N railvib study STUDY -o DIR ...   (docs/mpi.md)",
+                 "The paper's chain for every configuration of a campaign file (or one study file):\n"
+                 "receptance, simulation, free field at the receivers and analysis, on `seeds`\n"
+                 "irregularity samples plus a smooth rail, over any [sweep]. Writes DIR/<configuration>/\n"
+                 "(the files of `railvib receptance`, `simulate` and `freefield`; their time series as\n"
+                 ".npz with --format npz), statistics.csv,\n"
+                 "summary.csv, figures/ and report.md. --set applies to every configuration's study.\n"
+                 "A run that fails is listed in summary.csv (status, error), the others go on, and the\n"
+                 "exit code is 3. Under mpirun the runs are shared among the ranks. See docs/study.md, docs/mpi.md.")) {
     return 0;
   }
   if (seeds < 0) throw po::error("--seeds must be >= 0");
-  if (!resume.empty()) args.output = resume;
+  if (!resume.empty()) cmd.args.output = resume;
   // Under mpirun: MPI from here on; any error then aborts every rank
   // (MPI_Abort), after rank 0 (or the rank that failed alone) said why.
   const std::unique_ptr<campaign::CaseDistributor> mpi = campaign::mpi::start(argc, argv);
@@ -162,7 +158,7 @@ int run_study(int argc, char** argv) {
   if (mpi) run.threads = std::max(1, run.threads);
   run.free_field.threads = run.threads;
   campaign::StudyRunOptions o;
-  o.overrides = args.overrides;
+  o.overrides = cmd.args.overrides;
   o.seeds = seeds;
   o.run = run;
   o.run.distributor = mpi.get();
@@ -178,7 +174,7 @@ int run_study(int argc, char** argv) {
   o.warn = [](const std::string& w) { std::cerr << "railvib study: warning: " << w << "\n"; };
   campaign::StudyRunSummary summary;
   try {
-    summary = campaign::run_study(args.study, args.output, o);
+    summary = campaign::run_study(cmd.args.study, cmd.args.output, o);
   } catch (const std::exception& e) {
     if (!mpi) throw;
     // A bad file fails alike on every rank: rank 0 says so.
@@ -196,7 +192,7 @@ int run_study(int argc, char** argv) {
   }
   if (summary.failed > 0) {
     std::cerr << "railvib study: " << summary.failed << " of " << summary.runs
-              << " runs failed (summary.csv: status, error); the others are in " << args.output.string() << "\n";
+              << " runs failed (summary.csv: status, error); the others are in " << cmd.args.output.string() << "\n";
     return 3;
   }
   return 0;

@@ -14,22 +14,18 @@
 namespace railvib::cli {
 
 int run_vehicle(int argc, char** argv) {
-  po::options_description options("options");
-  po::positional_options_description positional;
-  StudyArgs args;
-  add_study_options(options, positional, args, "vehicle-out");
-  if (!parse(argc, argv, "railvib vehicle STUDY [-o DIR] [--set key=value]...",
-             "The vehicle of [vehicle] (preset or composition, model A or C) resting on a rigid,\n"
-             "smooth rail through the Hertz contact of each wheelset (2 K_Hz d^1.5).\n"
-             "Writes static_loads.csv (wheelset,x_m,load_n: index 0 = leading wheelset, x at\n"
-             "t = 0 in the composition's frame, load on the rail in N, positive downward) and\n"
-             "modes.csv (mode,frequency_hz,damping_ratio: the vehicle linearised about that\n"
-             "equilibrium, contact linearised; f = |s|/2pi, zeta = -Re s/|s| per eigenvalue pair).\n"
-             "Keys of [vehicle]: docs/vehicle.md.",
-             options, positional)) {
+  StudyCommand cmd("vehicle-out");
+  if (!cmd.parse(argc, argv, "railvib vehicle STUDY [-o DIR] [--set key=value]...",
+                 "The vehicle of [vehicle] (preset or composition, model A or C) resting on a rigid,\n"
+                 "smooth rail through the Hertz contact of each wheelset (2 K_Hz d^1.5).\n"
+                 "Writes static_loads.csv (wheelset,x_m,load_n: index 0 = leading wheelset, x at\n"
+                 "t = 0 in the composition's frame, load on the rail in N, positive downward) and\n"
+                 "modes.csv (mode,frequency_hz,damping_ratio: the vehicle linearised about that\n"
+                 "equilibrium, contact linearised; f = |s|/2pi, zeta = -Re s/|s| per eigenvalue pair).\n"
+                 "Keys of [vehicle]: docs/vehicle.md.")) {
     return 0;
   }
-  const Study study = load_study(args.study, args.overrides);
+  const Study study = cmd.load();
   const vehicle::VehicleConfig& cfg = study.require_vehicle();
   vehicle::VehicleModelOptions opt;
   opt.speed_m_s = cfg.speed_m_s;
@@ -38,7 +34,7 @@ int run_vehicle(int argc, char** argv) {
   const vehicle::StaticEquilibrium eq = vehicle::static_equilibrium(vm);
   const std::vector<vehicle::Mode> modes = vehicle::modes(vehicle::linearise(vm, eq.q));
 
-  io::OutputDir out(args.output);
+  io::OutputDir out(cmd.args.output);
   io::CsvWriter loads(out.file("static_loads.csv"), {"wheelset", "x_m", "load_n"});
   double total = 0;
   for (std::size_t i = 0; i < vm.wheelsets.size(); ++i) {
