@@ -19,6 +19,7 @@
 #include <railvib/campaign/report.hpp>
 #include <railvib/core/error.hpp>
 #include <railvib/core/parallel.hpp>
+#include <railvib/soil/layered_soil.hpp>
 #include <railvib/study/moving_load_study.hpp>
 #include <railvib/version.hpp>
 
@@ -100,7 +101,7 @@ std::string cache_key(const propagation::MovingLoadSetup& s, const HypothesisOpt
   k.precision(17);
   const auto& m = s.model;
   const auto& t = m.track;
-  k << "railvib " << kVersion << " decoupling check, format 1\nf_max " << o.f_max_hz << "\ntrack " << t.bending_stiffness_nm2 << ' '
+  k << "railvib " << kVersion << " decoupling check, format 1, soil numerics " << soil::kSoilNumericsRevision << "\nf_max " << o.f_max_hz << "\ntrack " << t.bending_stiffness_nm2 << ' '
     << t.rail_mass_kg_m << ' ' << t.pad_stiffness_n_m2 << ' ' << t.pad_damping_ns_m2 << ' ' << t.sleeper_mass_kg_m << ' '
     << t.ballast_stiffness_n_m2 << ' ' << t.ballast_damping_ns_m2 << "\nlayers";
   for (const auto& l : m.soil) k << ' ' << l.thickness_m << ' ' << l.E_pa << ' ' << l.nu << ' ' << l.rho_kg_m3 << ' ' << l.damping;

@@ -135,7 +135,7 @@ void FreeFieldModel::compute_transfer_functions() {
 std::string FreeFieldModel::cache_key() const {
   std::ostringstream k;
   k.precision(17);
-  k << "railvib " << kVersion << " free-field transfer functions, format 1\nlayers";
+  k << "railvib " << kVersion << " free-field transfer functions, format 1, soil numerics " << soil::kSoilNumericsRevision << "\nlayers";
   for (const auto& l : site_.layers) k << ' ' << l.thickness_m << ' ' << l.E_pa << ' ' << l.nu << ' ' << l.rho_kg_m3 << ' ' << l.damping;
   k << "\nfootprint " << site_.footprint.length_m << ' ' << site_.footprint.width_m << "\nspacing " << site_.spacing_m
     << "\ncentral " << site_.central_sleeper << "\nreceivers";

@@ -30,6 +30,14 @@
 
 namespace railvib::soil {
 
+/// The revision of the soil's numerics (kernels, Bessel functions,
+/// quadratures), part of every key of the soil cache (the free-field
+/// transfer functions, the decoupling check): a cache written by code whose
+/// numbers differ, even in their last bits, is then not read, and a warm run
+/// gives the bits a cold one gives. Raise it with any such change.
+/// 2: the vectorised Hankel rows (0.9.0, issue 23; 2e-12 relative).
+inline constexpr int kSoilNumericsRevision = 2;
+
 using Complex = std::complex<double>;
 
 /// Surface flexibility in the Hankel domain per unit vertical load: vertical
