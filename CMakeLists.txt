@@ -50,8 +50,12 @@ find_package(OpenSSL 1.1 REQUIRED COMPONENTS Crypto)  # SHA-256 of a run's input
 add_library(railvib_warnings INTERFACE)
 # -Wno-restrict: GCC 12 reports false positives inside libstdc++'s
 # std::string concatenation at -O2 (GCC bug 105329).
+# -Wno-missing-field-initializers: GCC before 14 warns on designated
+# initializers that leave members at their defaults, the very style of the
+# typed parameters (integrators::Newmark{.gamma = 0.6}; GCC bug 96868).
 target_compile_options(railvib_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
-  $<$<AND:$<CXX_COMPILER_ID:GNU>,$<VERSION_LESS:$<CXX_COMPILER_VERSION>,13>>:-Wno-restrict>)
+  $<$<AND:$<CXX_COMPILER_ID:GNU>,$<VERSION_LESS:$<CXX_COMPILER_VERSION>,13>>:-Wno-restrict>
+  $<$<AND:$<CXX_COMPILER_ID:GNU>,$<VERSION_LESS:$<CXX_COMPILER_VERSION>,14>>:-Wno-missing-field-initializers>)
 
 include(RailvibPlugin)
 include(RailvibLibrary)
