@@ -121,7 +121,7 @@ int run_study(int argc, char** argv) {
     ("f-max", po::value<double>(&run.free_field.f_max_hz)->default_value(250), "free field: highest frequency [Hz]")
     ("impulse-duration", po::value<double>(&run.free_field.impulse_s)->default_value(2.0), "free field: assumed soil impulse-response length [s]")
     ("seeds", po::value<int>(&seeds)->default_value(0), "irregularity samples per configuration (0: the file's `seeds`)")
-    ("no-cache", po::bool_switch(&no_cache), "compute the soil transfer functions even when the cache has them, and keep none")
+    ("no-cache", po::bool_switch(&no_cache), "compute the soil transfer functions and the decoupling check even when the cache has them, and keep none")
     ("resume", po::value<std::filesystem::path>(&resume), "continue the interrupted (or partly failed) campaign in DIR (the output folder): runs whose folder is complete are not run again")
     ("quiet,q", po::bool_switch(&quiet), "no progress bars (they are shown on a terminal only)")
     ("no-plot", po::bool_switch(&no_plot), "write the figure CSVs and scripts but do not run gnuplot")
