@@ -190,6 +190,45 @@ class Once {
   std::shared_future<T> future_{value_.get_future().share()};
 };
 
+// Slots by key, each made by the first caller that asks for it and shared
+// with the later ones. Beyond `keep` slots, the least recently asked-for
+// one that `may_drop` allows goes (a caller still using it holds its own
+// reference); keep = 0: every slot stays.
+template <class Key, class Slot>
+class RecentSlots {
+ public:
+  explicit RecentSlots(std::size_t keep) : keep_(keep) {}
+  template <class MayDrop>
+  std::shared_ptr<Slot> get(const Key& key, MayDrop&& may_drop) {
+    std::lock_guard lock(m_);
+    Entry& e = slots_[key];
+    if (!e.slot) e.slot = std::make_shared<Slot>();
+    e.used = ++clock_;
+    std::shared_ptr<Slot> held = e.slot;
+    while (keep_ > 0 && slots_.size() > keep_) {
+      auto oldest = slots_.end();
+      for (auto it = slots_.begin(); it != slots_.end(); ++it)
+        if (may_drop(*it->second.slot) && (oldest == slots_.end() || it->second.used < oldest->second.used)) oldest = it;
+      if (oldest == slots_.end()) break;
+      slots_.erase(oldest);
+    }
+    return held;
+  }
+  std::shared_ptr<Slot> get(const Key& key) {
+    return get(key, [](const Slot&) { return true; });
+  }
+
+ private:
+  struct Entry {
+    std::shared_ptr<Slot> slot;
+    std::uint64_t used = 0;
+  };
+  std::size_t keep_;
+  std::mutex m_;
+  std::uint64_t clock_ = 0;
+  std::map<Key, Entry> slots_;
+};
+
 // Soil transfer functions per site and record shape, built once in this
 // process by the first case that needs them (the others wait for it). With
 // a cache folder at most `keep` sets stay in memory (the least recently used
@@ -198,20 +237,13 @@ class Once {
 // every set is kept, since building one again costs seconds.
 class FreeFieldModels {
  public:
-  FreeFieldModels(const RunOptions& o, std::size_t keep) : o_(o), keep_(std::max<std::size_t>(keep, 1)) {}
+  FreeFieldModels(const RunOptions& o, std::size_t keep)
+      : o_(o), slots_(o.cache_dir.empty() ? 0 : std::max<std::size_t>(keep, 1)) {}
   std::shared_ptr<const propagation::FreeFieldModel> get(const propagation::Site& site, const soil::GroundForces& f, CaseResult& c) {
-    const std::string key = site_key(site, f.sleeper.size(), f.time_s.size(), f.dt_s());
-    std::shared_ptr<Slot> slot;
-    {
-      std::lock_guard lock(m_);
-      auto& s = slots_[key];
-      const bool build = !s;
-      if (build) s = std::make_shared<Slot>();
-      s->used = ++clock_;
-      slot = s;
-      if (build && !o_.cache_dir.empty()) forget_one();
-    }
-    return slot->model.get([&] {
+    // Only a set that is built goes (one being built is waited for).
+    const auto slot = slots_.get(site_key(site, f.sleeper.size(), f.time_s.size(), f.dt_s()),
+                                 [](const Model& m) { return m.ready(); });
+    return slot->get([&] {
       auto model = o_.cache_dir.empty()
                        ? std::make_shared<const propagation::FreeFieldModel>(site, f.sleeper, f.time_s.size(), f.dt_s(), o_.free_field)
                        : std::make_shared<const propagation::FreeFieldModel>(site, f.sleeper, f.time_s.size(), f.dt_s(), o_.free_field,
@@ -223,26 +255,9 @@ class FreeFieldModels {
   }
 
  private:
-  struct Slot {
-    Once<std::shared_ptr<const propagation::FreeFieldModel>> model;
-    std::uint64_t used = 0;
-  };
-  // Above `keep` sets, drops the least recently used one that is built (a
-  // case using it holds its own reference).
-  void forget_one() {
-    if (slots_.size() <= keep_) return;
-    auto oldest = slots_.end();
-    for (auto it = slots_.begin(); it != slots_.end(); ++it) {
-      if (!it->second->model.ready()) continue;
-      if (oldest == slots_.end() || it->second->used < oldest->second->used) oldest = it;
-    }
-    if (oldest != slots_.end()) slots_.erase(oldest);
-  }
+  using Model = Once<std::shared_ptr<const propagation::FreeFieldModel>>;
   const RunOptions& o_;
-  std::size_t keep_;
-  std::mutex m_;
-  std::uint64_t clock_ = 0;
-  std::map<std::string, std::shared_ptr<Slot>> slots_;
+  RecentSlots<std::string, Model> slots_;
 };
 
 // What the cases of one configuration at one sweep point share: its study,
@@ -260,7 +275,7 @@ struct PointModels {
 
 class PointCache {
  public:
-  PointCache(const Plan& plan, std::size_t keep) : plan_(plan), keep_(std::max<std::size_t>(keep, 1)) {}
+  PointCache(const Plan& plan, std::size_t keep) : plan_(plan), held_(std::max<std::size_t>(keep, 1)) {}
   /// The study of a configuration at a point (parsed once while held).
   std::shared_ptr<const Study> study(std::size_t configuration, std::size_t point) {
     return study_of(*slot(configuration, point), configuration, point);
@@ -283,27 +298,13 @@ class PointCache {
   struct Slot {
     Once<std::shared_ptr<const Study>> study;
     Once<std::shared_ptr<const PointModels>> models;
-    std::uint64_t used = 0;
   };
   std::shared_ptr<const Study> study_of(Slot& s, std::size_t ci, std::size_t pi) {
     return s.study.get([&] { return std::make_shared<const Study>(plan_.point_study(ci, pi)); });
   }
-  std::shared_ptr<Slot> slot(std::size_t ci, std::size_t pi) {
-    const std::size_t key = ci * plan_.points.size() + pi;
-    std::lock_guard lock(m_);
-    auto& held = held_[key];
-    if (!held) held = std::make_shared<Slot>();
-    held->used = ++clock_;
-    std::shared_ptr<Slot> s = held;
-    while (held_.size() > keep_)
-      held_.erase(std::min_element(held_.begin(), held_.end(), [](const auto& a, const auto& b) { return a.second->used < b.second->used; }));
-    return s;
-  }
+  std::shared_ptr<Slot> slot(std::size_t ci, std::size_t pi) { return held_.get(ci * plan_.points.size() + pi); }
   const Plan& plan_;
-  std::size_t keep_;
-  std::mutex m_;
-  std::uint64_t clock_ = 0;
-  std::map<std::size_t, std::shared_ptr<Slot>> held_;
+  RecentSlots<std::size_t, Slot> held_;
 };
 
 // Measured rail profiles (kind "profile"), each file read once by the first
@@ -314,20 +315,12 @@ class MeasuredProfiles {
     if (!read_) read_ = [](const fs::path& f) { return irregularity::measured_profile(f); };
   }
   irregularity::RailProfile get(const fs::path& file) {
-    std::shared_ptr<Once<irregularity::RailProfile>> s;
-    {
-      std::lock_guard lock(m_);
-      auto& slot = slots_[file];
-      if (!slot) slot = std::make_shared<Once<irregularity::RailProfile>>();
-      s = slot;
-    }
-    return s->get([&] { return read_(file); });
+    return slots_.get(file)->get([&] { return read_(file); });
   }
 
  private:
   irregularity::MeasuredProfileReader read_;
-  std::mutex m_;
-  std::map<fs::path, std::shared_ptr<Once<irregularity::RailProfile>>> slots_;
+  RecentSlots<fs::path, Once<irregularity::RailProfile>> slots_{0};
 };
 
 // The random rail samples (kind "fra"), each made once and shared by the
@@ -337,7 +330,7 @@ class MeasuredProfiles {
 // least recently used goes), so that a long campaign does not grow.
 class RandomProfiles {
  public:
-  explicit RandomProfiles(std::size_t keep) : keep_(std::max<std::size_t>(keep, 1)) {}
+  explicit RandomProfiles(std::size_t keep) : slots_(std::max<std::size_t>(keep, 1)) {}
   irregularity::RailProfile get(const coupled::Problem& problem, const irregularity::IrregularityConfig& c,
                                 const coupled::Options& options, const irregularity::MeasuredProfileReader& read) {
     if (c.kind != irregularity::IrregularityConfig::Kind::fra) return study::rail_profile_of(problem, &c, options, read);
@@ -347,28 +340,11 @@ class RandomProfiles {
     add(c.fra_class), key += std::to_string(c.seed) + ",";
     add(c.wavelength_min_m), add(c.wavelength_max_m), add(c.components), add(r.x_begin_m), add(r.x_end_m);
     for (const auto& d : c.defects) add(d.x_start_m), add(d.length_m), add(d.amplitude_m);
-    std::shared_ptr<Slot> slot;
-    {
-      std::lock_guard lock(m_);
-      auto& s = slots_[key];
-      if (!s) s = std::make_shared<Slot>();
-      s->used = ++clock_;
-      slot = s;
-      while (slots_.size() > keep_)
-        slots_.erase(std::min_element(slots_.begin(), slots_.end(), [](const auto& a, const auto& b) { return a.second->used < b.second->used; }));
-    }
-    return slot->profile.get([&] { return study::rail_profile_of(problem, &c, options, read); });
+    return slots_.get(key)->get([&] { return study::rail_profile_of(problem, &c, options, read); });
   }
 
  private:
-  struct Slot {
-    Once<irregularity::RailProfile> profile;
-    std::uint64_t used = 0;
-  };
-  std::size_t keep_;
-  std::mutex m_;
-  std::uint64_t clock_ = 0;
-  std::map<std::string, std::shared_ptr<Slot>> slots_;
+  RecentSlots<std::string, Once<irregularity::RailProfile>> slots_;
 };
 
 // Simulation, free field and analysis of case `i`, its files in `dir`: the
