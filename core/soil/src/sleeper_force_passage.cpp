@@ -22,7 +22,7 @@ constexpr double kPi = std::numbers::pi;
 
 double slowest_shear_speed_m_s(const std::vector<soil::Layer>& layers) {
   double c = std::numeric_limits<double>::infinity();
-  for (const auto& l : layers) c = std::min(c, std::sqrt(l.E_pa / (2 * (1 + l.nu) * l.rho_kg_m3)));
+  for (const auto& l : layers) c = std::min(c, l.shear_speed_m_s());
   return c;
 }
 
