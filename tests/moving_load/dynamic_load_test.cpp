@@ -14,6 +14,7 @@
 
 #include <boost/math/quadrature/gauss_kronrod.hpp>
 
+#include <railvib/analysis/fft.hpp>
 #include <railvib/soil/dynamic_moving_load.hpp>
 
 #include "support/input_errors.hpp"
@@ -242,4 +243,80 @@ TEST_CASE("dynamic moving loads: the optional interpolation in omega converges a
   INFO("errors " << e_coarse / max_abs(exact) << " (K = 16), " << e_fine / max_abs(exact) << " (K = 8)");
   CHECK(e_fine > 0);
   CHECK(std::log2(e_coarse / e_fine) > 3);
+}
+
+TEST_CASE("dynamic moving loads: on a soil the ground velocity is minus the time derivative of the ground displacement",
+          "[fast][moving_load]") {
+  // The velocity channel is synthesised on its own (−iω Ũ, upward) while the
+  // displacement is positive down: differentiated spectrally (the passage is
+  // periodic over T = L/v, its frequencies lie on the bins j/T and below
+  // Nyquist), −du/dt must give it back, for the mean load (p = 0) and for
+  // the load harmonic (p > 0) alike. Tolerance 1e-9 of the peak: round-off of
+  // two FFT sums; a sign, a factor or a frequency slip is of the order of 1.
+  soil::TrackSoilModel model;
+  model.soil = {soil::Layer{0, 100e6, 0.3, 1800, 0.025}};
+  const std::vector<AxleLoad> axle{{0.0, 1e5}};
+  MovingLoadOptions o;
+  o.speed_m_s = 80;
+  o.f_max_hz = 15;
+  o.receivers_m = {10.0};
+  const WavenumberGrid g = dynamic_wavenumber_grid(model, axle, o);
+  o.wavenumbers = g.count;
+  o.window_m = g.window_m;
+  o.clearance_m = g.clearance_m;
+  const double T = g.window_m / o.speed_m_s, f_load = std::round(6 * T) / T;  // a harmonic on the grid
+  AxleLoadHistory h;
+  h.dt_s = T / 2000;
+  for (std::size_t i = 0; i < 2000; ++i) h.force_n.push_back(3e4 * std::cos(2 * kPi * f_load * static_cast<double>(i) * h.dt_s));
+  const auto dyn = dynamic_moving_load_response(model, axle, {h}, o);
+  REQUIRE(dyn.harmonics == 1);
+  const auto& u = dyn.passage.ground_displacement_m[0];
+  const auto& v = dyn.passage.ground_velocity_m_s[0];
+  const std::size_t N = u.size();
+  analysis::RealFft fft(N);
+  auto U = fft.forward(u);
+  for (std::size_t n = 0; n < U.size(); ++n) U[n] *= Complex(0, 2 * kPi * static_cast<double>(n) / T);
+  if (N % 2 == 0) U.back() = 0;
+  auto du = fft.inverse(U);
+  std::vector<double> minus_du(N);
+  for (std::size_t j = 0; j < N; ++j) minus_du[j] = -du[j] / static_cast<double>(N);
+  CHECK(max_diff(v, minus_du) <= 1e-9 * max_abs(v));
+  // The harmonic carries a fair share of the field (else the check above
+  // would not see a slip in its part): against the mean load alone.
+  const auto mean_only = dynamic_moving_load_response(model, axle, {}, o);
+  CHECK(max_diff(v, mean_only.passage.ground_velocity_m_s[0]) > 0.1 * max_abs(v));
+}
+
+TEST_CASE("dynamic moving loads: a clearance off the grid delays the records, so each force stays at its place",
+          "[fast][moving_load]") {
+  // The series frame rounds the clearance c to the grid, lead·Δξ; a record
+  // given with c is applied Δ = (lead·Δξ − c)/v later, so the force at
+  // record time t acts where the axle is at t. So c = lead·Δξ − δ with the
+  // record F(t) is c = lead·Δξ with the record F(t − δ/v). A harmonic on the
+  // grid's bins is integrated exactly by the trapezoid rule at any sampling
+  // phase: the two agree to round-off (1e-9 of the peak); a wrong sign of Δ
+  // is a phase error 2ωδ/v = 0.5 rad here.
+  const auto model = beam_on_bed();
+  const std::vector<AxleLoad> axle{{0.0, 0.0}};
+  MovingLoadOptions o;
+  o.speed_m_s = 50;
+  o.f_max_hz = 20;
+  o.window_m = 100;
+  o.clearance_m = 40;
+  const WavenumberGrid g = dynamic_wavenumber_grid(model, axle, o);
+  const double dxi = g.window_m / static_cast<double>(g.count), T = g.window_m / o.speed_m_s;
+  const double on_grid = std::round(o.clearance_m / dxi) * dxi, delta = 0.4 * dxi;
+  const double W = 2 * kPi * std::round(8 * T) / T;
+  auto run = [&](double clearance, double delay_s) {
+    o.clearance_m = clearance;
+    AxleLoadHistory h;
+    h.dt_s = T / 2000;
+    for (std::size_t i = 0; i < 2000; ++i) h.force_n.push_back(1e5 * std::cos(W * (static_cast<double>(i) * h.dt_s - delay_s)));
+    return dynamic_moving_load_response(model, axle, {h}, o).passage.rail_displacement_m;
+  };
+  const auto off = run(on_grid - delta, 0);
+  const auto delayed = run(on_grid, delta / o.speed_m_s);
+  CHECK(max_diff(off, delayed) <= 1e-9 * max_abs(delayed));
+  // And the delay matters at this size (the check sees a slip in it).
+  CHECK(max_diff(run(on_grid, 0), delayed) > 0.1 * max_abs(delayed));
 }
