@@ -146,18 +146,10 @@ class ConstantOperator {
       const int o = offset_[d], lo = std::max(0, -o), hi = std::min(n_, n_ - o);
       const double* __restrict cd = c_.data() + d * static_cast<std::size_t>(n_);
       const double* __restrict kd = k_.data() + d * static_cast<std::size_t>(n_);
-      switch (holds_[d] & (kHoldsC | kHoldsK)) {
-        case kHoldsC | kHoldsK:
-          for (int i = lo; i < hi; ++i) y[i] -= cd[i] * v[i + o] + kd[i] * q[i + o];
-          break;
-        case kHoldsK:
-          for (int i = lo; i < hi; ++i) y[i] -= kd[i] * q[i + o];
-          break;
-        case kHoldsC:
-          for (int i = lo; i < hi; ++i) y[i] -= cd[i] * v[i + o];
-          break;
-        default:
-          break;
+      if ((holds_[d] & kHoldsC) != 0) {
+        for (int i = lo; i < hi; ++i) y[i] -= cd[i] * v[i + o] + kd[i] * q[i + o];
+      } else if ((holds_[d] & kHoldsK) != 0) {
+        for (int i = lo; i < hi; ++i) y[i] -= kd[i] * q[i + o];
       }
       if (a != nullptr && (holds_[d] & kHoldsM) != 0) {
         const double* __restrict md = m_.data() + d * static_cast<std::size_t>(n_);
