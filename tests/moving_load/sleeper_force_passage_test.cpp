@@ -208,10 +208,11 @@ TEST_CASE("discrete sleepers near the sleeper-passing frequency: the Poisson ima
     direct += (n == 0 ? 1.0 : 2.0) * h * std::cos(omega * n * d / o.speed_m_s);  // ±n alike
   }
   INFO("direct sum " << direct << ", images " << images << ", smeared " << smeared << ", " << n_max << " sleepers each side");
-  // 1e-3 (measured 3e-5): the k_y integrals are set to 1e-5 and the
+  // 1e-4 (measured 2.6e-5): the k_y integrals are set to 1e-5 and the
   // Hankel route's far field carries ~1e-5 of the near-field scale at every
-  // distance (docs/soil.md), summed here over 2 × 185 sleepers.
-  CHECK(std::abs(images - direct) < 1e-3 * std::abs(direct));
+  // distance (docs/soil.md); the few images and sleepers that carry the sum
+  // add these up to a few 1e-5.
+  CHECK(std::abs(images - direct) < 1e-4 * std::abs(direct));
   // The images are the answer here: the smeared line misses most of it.
   CHECK(std::abs(smeared - direct) > 0.5 * std::abs(direct));
 }
