@@ -14,6 +14,10 @@
 #include <fstream>
 
 #include <railvib/io/csv.hpp>
+#include <railvib/soil/dynamic_moving_load.hpp>
+#include <railvib/study/dynamic_moving_load_study.hpp>
+#include <railvib/study/moving_load_study.hpp>
+#include <railvib/study/study.hpp>
 
 #include "support/cli_runner.hpp"
 #include "support/coupled_fixtures.hpp"
@@ -115,5 +119,31 @@ TEST_CASE("moving-load CLI with dynamic loads: guard rails name the key and writ
     CHECK_THAT(r.err, Contains(c.key));
     CHECK(!fs::exists(tmp.path / "out"));
     fs::remove_all(tmp.path / "out");
+  }
+}
+
+TEST_CASE("dynamic loads: each wheelset's record starts where it enters the stretch, at its own place in the train",
+          "[fast][moving_load]") {
+  // Record time t puts axle a at s = ξ_a − c + v t (c the grid's
+  // clearance, ξ_a ≤ 0 its place behind the leading axle); the record
+  // starts at the first sample within the stretch |s| ≤ S. So s(t0) lies in
+  // [−S, −S + v Δt] for every axle, up to round-off (1e-9 m); a record
+  // timed by the wrong ξ_a would start 2|ξ_a| (up to 34 m) off.
+  ScratchDir tmp("dynamic_axle_timing");
+  const railvib::Study st = railvib::load_study(write_file(tmp, "d.toml", study(60, "f_max = 40\nwindow = 240\nclearance = 100\nwavenumbers = 1024\ndynamic = true\n")));
+  const auto setup = railvib::propagation::moving_load_setup(st);
+  const auto loads = railvib::propagation::simulated_axle_loads(st, setup);
+  const auto grid = railvib::propagation::dynamic_wavenumber_grid(setup.model, setup.axles, setup.options);
+  const double v = setup.options.speed_m_s, S = loads.stretch_half_m;
+  REQUIRE(loads.histories.size() == setup.axles.size());
+  REQUIRE(setup.axles.size() == 4);
+  for (std::size_t a = 0; a < setup.axles.size(); ++a) {
+    const auto& h = loads.histories[a];
+    INFO("axle " << a << " at " << setup.axles[a].position_m << " m");
+    const double s0 = setup.axles[a].position_m - grid.clearance_m + v * h.t0_s;
+    CHECK(s0 >= -S - 1e-9);
+    CHECK(s0 <= -S + v * h.dt_s + 1e-9);
+    // And it covers the stretch: 2S / (v Δt) samples, give or take one.
+    CHECK(std::abs(static_cast<double>(h.force_n.size()) - 2 * S / (v * h.dt_s)) <= 1.5);
   }
 }
