@@ -12,6 +12,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <numbers>
 
 #include <railvib/io/csv.hpp>
 #include <railvib/soil/dynamic_moving_load.hpp>
@@ -145,5 +146,12 @@ TEST_CASE("dynamic loads: each wheelset's record starts where it enters the stre
     CHECK(s0 <= -S + v * h.dt_s + 1e-9);
     // And it covers the stretch: 2S / (v Δt) samples, give or take one.
     CHECK(std::abs(static_cast<double>(h.force_n.size()) - 2 * S / (v * h.dt_s)) <= 1.5);
+    // Its ends fade in the cosine taper: within v Δt of |s| = S the taper is
+    // at most (π v Δt / (2 taper))² of the record's largest value.
+    double peak = 0;
+    for (double f : h.force_n) peak = std::max(peak, std::abs(f));
+    const double fade = std::pow(std::numbers::pi * v * h.dt_s / (2 * loads.taper_m), 2);
+    CHECK(std::abs(h.force_n.front()) <= fade * peak);
+    CHECK(std::abs(h.force_n.back()) <= fade * peak);
   }
 }
