@@ -67,40 +67,32 @@ struct HankelPQ {
   double p, q;
 };
 
-/// P, Q of J0's Hankel expansion at u = 1/x (x ≥ 25 for 1e-12).
-inline HankelPQ hankel_pq_j0(double u) {
+/// hankel_pq for one double.
+template <int Nu, int N>
+inline HankelPQ hankel_pq_at(double u) {
   HankelPQ r;
-  hankel_pq<0, 9>(u, r.p, r.q);
+  hankel_pq<Nu, N>(u, r.p, r.q);
   return r;
 }
+
+/// P, Q of J0's Hankel expansion at u = 1/x (x ≥ 25 for 1e-12).
+inline HankelPQ hankel_pq_j0(double u) { return hankel_pq_at<0, 9>(u); }
 
 /// The same to a₇ only, for x ≥ 35 (the first omitted term, a₈ u⁸ √(2/(πx)),
 /// is 3.6e-13 there): the grid's inner loop, where each term costs.
 inline constexpr double kHankelShortFrom = 35;
 inline constexpr int kHankelShortTerms = 7;
-inline HankelPQ hankel_pq_j0_short(double u) {
-  HankelPQ r;
-  hankel_pq<0, kHankelShortTerms>(u, r.p, r.q);
-  return r;
-}
+inline HankelPQ hankel_pq_j0_short(double u) { return hankel_pq_at<0, kHankelShortTerms>(u); }
 
 /// The same to a₁₃, for x ≥ 16 (the first omitted term, a₁₄ u¹⁴ √(2/(πx)),
 /// is 3.3e-13 there; 1.9e-13 measured): the grid's loop takes it over Boost's kernel on
 /// 16 ≤ x < 35, where vectorised multiply-adds are cheaper than a call.
 inline constexpr double kHankelLongFrom = 16;
 inline constexpr int kHankelLongTerms = 13;
-inline HankelPQ hankel_pq_j0_long(double u) {
-  HankelPQ r;
-  hankel_pq<0, kHankelLongTerms>(u, r.p, r.q);
-  return r;
-}
+inline HankelPQ hankel_pq_j0_long(double u) { return hankel_pq_at<0, kHankelLongTerms>(u); }
 
 /// P, Q of J1's Hankel expansion at u = 1/x (x ≥ 25 for 1e-12).
-inline HankelPQ hankel_pq_j1(double u) {
-  HankelPQ r;
-  hankel_pq<1, 9>(u, r.p, r.q);
-  return r;
-}
+inline HankelPQ hankel_pq_j1(double u) { return hankel_pq_at<1, 9>(u); }
 
 inline double bessel_j0(double x) {
   const double ax = std::fabs(x);
