@@ -96,21 +96,34 @@ Complex harmonic_response_under_load(const soil::TrackSoilModel& model, double v
   return Complex(c.passage.rail_displacement_m[j], s.passage.rail_displacement_m[j]) * std::polar(1.0, -W * t) / P;
 }
 
+// One soil layer (c_S = 146 m/s), a receiver at 10 m, 80 m/s, and the
+// dynamic rule's grid fixed in the options, so that every run on it
+// (quasi-static or dynamic, with or without records) shares the samples.
+struct SoilPassage {
+  soil::TrackSoilModel model;
+  MovingLoadOptions options;
+  WavenumberGrid grid;
+};
+
+SoilPassage soil_passage(const std::vector<AxleLoad>& axles, double f_max_hz) {
+  SoilPassage p;
+  p.model.soil = {soil::Layer{0, 100e6, 0.3, 1800, 0.025}};
+  p.options.speed_m_s = 80;
+  p.options.f_max_hz = f_max_hz;
+  p.options.receivers_m = {10.0};
+  p.grid = dynamic_wavenumber_grid(p.model, axles, p.options);
+  p.options.wavenumbers = p.grid.count;
+  p.options.window_m = p.grid.window_m;
+  p.options.clearance_m = p.grid.clearance_m;
+  return p;
+}
+
 }  // namespace
 
 TEST_CASE("dynamic moving loads: a constant record reproduces the quasi-static passage on a soil",
           "[fast][moving_load]") {
-  soil::TrackSoilModel model;
-  model.soil = {soil::Layer{0, 100e6, 0.3, 1800, 0.025}};
   const std::vector<AxleLoad> axles{{0.0, 1e5}, {-3.0, 8e4}};
-  MovingLoadOptions o;
-  o.speed_m_s = 80;
-  o.f_max_hz = 30;
-  o.receivers_m = {10.0};
-  const WavenumberGrid g = dynamic_wavenumber_grid(model, axles, o);
-  o.wavenumbers = g.count;
-  o.window_m = g.window_m;
-  o.clearance_m = g.clearance_m;
+  const auto [model, o, g] = soil_passage(axles, 30);
   const auto quasi = moving_load_response(model, axles, o);
 
   // The same loads given as records over the whole passage, static loads 0.
@@ -253,17 +266,8 @@ TEST_CASE("dynamic moving loads: on a soil the ground velocity is minus the time
   // Nyquist), −du/dt must give it back, for the mean load (p = 0) and for
   // the load harmonic (p > 0) alike. Tolerance 1e-9 of the peak: round-off of
   // two FFT sums; a sign, a factor or a frequency slip is of the order of 1.
-  soil::TrackSoilModel model;
-  model.soil = {soil::Layer{0, 100e6, 0.3, 1800, 0.025}};
   const std::vector<AxleLoad> axle{{0.0, 1e5}};
-  MovingLoadOptions o;
-  o.speed_m_s = 80;
-  o.f_max_hz = 15;
-  o.receivers_m = {10.0};
-  const WavenumberGrid g = dynamic_wavenumber_grid(model, axle, o);
-  o.wavenumbers = g.count;
-  o.window_m = g.window_m;
-  o.clearance_m = g.clearance_m;
+  const auto [model, o, g] = soil_passage(axle, 15);
   const double T = g.window_m / o.speed_m_s, f_load = std::round(6 * T) / T;  // a harmonic on the grid
   AxleLoadHistory h;
   h.dt_s = T / 2000;
