@@ -17,6 +17,7 @@
 #include <railvib/io/csv.hpp>
 
 #include "support/power_car.hpp"
+#include "support/series_compare.hpp"
 
 using namespace railvib;
 
@@ -78,12 +79,6 @@ std::vector<double> central_history(const Scheme& s, int steps_per_crossing) {
   return g;
 }
 
-double max_difference(const std::vector<double>& a, const std::vector<double>& b) {
-  REQUIRE(a.size() == b.size());
-  double d = 0;
-  for (std::size_t i = 0; i < a.size(); ++i) d = std::max(d, std::abs(a[i] - b[i]));
-  return d;
-}
 
 double explicit_dt() { return kCrossing_s / 720; }
 
@@ -138,7 +133,7 @@ TEST_CASE("Halving dt converges at each fixed-step scheme's order on the coupled
     const auto g1 = central_history(s, s.steps_per_crossing);
     const auto g2 = central_history(s, 2 * s.steps_per_crossing);
     const auto g4 = central_history(s, 4 * s.steps_per_crossing);
-    const double e1 = max_difference(g1, g2), e2 = max_difference(g2, g4);
+    const double e1 = testing::max_abs_difference(g1, g2), e2 = testing::max_abs_difference(g2, g4);
     INFO(s.name << ": e(dt) " << e1 << " N, e(dt/2) " << e2 << " N, ratio " << e1 / e2);
     CHECK(e1 / e2 == Approx(std::pow(2.0, s.order)).epsilon(0.25));
   }

@@ -18,6 +18,7 @@
 #include <railvib/soil/dynamic_moving_load.hpp>
 
 #include "support/input_errors.hpp"
+#include "support/series_compare.hpp"
 
 using namespace railvib;
 using namespace railvib::propagation;
@@ -26,18 +27,8 @@ constexpr double kPi = std::numbers::pi;
 
 namespace {
 
-double max_abs(const std::vector<double>& x) {
-  double m = 0;
-  for (double u : x) m = std::max(m, std::abs(u));
-  return m;
-}
-
-double max_diff(const std::vector<double>& a, const std::vector<double>& b) {
-  REQUIRE(a.size() == b.size());
-  double m = 0;
-  for (std::size_t i = 0; i < a.size(); ++i) m = std::max(m, std::abs(a[i] - b[i]));
-  return m;
-}
+using testing::max_abs;
+using testing::max_abs_difference;
 
 // A rail (2EI, 2ρA of two UIC60) on a damped bed k + iωc: the pads made
 // rigid (1e14 N/m², 1e-6 of the bed's compliance) and no sleeper mass, so
@@ -51,6 +42,17 @@ soil::TrackSoilModel beam_on_bed() {
   m.track.ballast_damping_ns_m2 = 1.2e5;
   m.bed.rigid = true;
   return m;
+}
+
+// A passage on the beam at 50 m/s to 20 Hz over a 100 m window, the train
+// 40 m ahead of the section at t = 0.
+MovingLoadOptions beam_passage_options() {
+  MovingLoadOptions o;
+  o.speed_m_s = 50;
+  o.f_max_hz = 20;
+  o.window_m = 100;
+  o.clearance_m = 40;
+  return o;
 }
 
 Complex bed_stiffness(const soil::TrackLine& t, double w) {
@@ -140,10 +142,10 @@ TEST_CASE("dynamic moving loads: a constant record reproduces the quasi-static p
   const auto dyn = dynamic_moving_load_response(model, zero, records, o);
   CHECK(dyn.harmonics == 0);  // a constant has no harmonic above round-off
   // Two implementations of the same sums: round-off only.
-  CHECK(max_diff(dyn.passage.rail_displacement_m, quasi.rail_displacement_m) <= 1e-9 * max_abs(quasi.rail_displacement_m));
-  CHECK(max_diff(dyn.passage.ground_displacement_m[0], quasi.ground_displacement_m[0]) <=
+  CHECK(max_abs_difference(dyn.passage.rail_displacement_m, quasi.rail_displacement_m) <= 1e-9 * max_abs(quasi.rail_displacement_m));
+  CHECK(max_abs_difference(dyn.passage.ground_displacement_m[0], quasi.ground_displacement_m[0]) <=
         1e-9 * max_abs(quasi.ground_displacement_m[0]));
-  CHECK(max_diff(dyn.passage.ground_velocity_m_s[0], quasi.ground_velocity_m_s[0]) <=
+  CHECK(max_abs_difference(dyn.passage.ground_velocity_m_s[0], quasi.ground_velocity_m_s[0]) <=
         1e-9 * max_abs(quasi.ground_velocity_m_s[0]));
   CHECK(dyn.passage.time_s.size() == quasi.time_s.size());
 }
@@ -190,11 +192,7 @@ TEST_CASE("dynamic moving loads: a harmonic load at speed sees every wavenumber 
 TEST_CASE("dynamic moving loads: bad records and options name the field", "[fast][moving_load]") {
   const auto model = beam_on_bed();
   const std::vector<AxleLoad> axle{{0.0, 1e5}};
-  MovingLoadOptions o;
-  o.speed_m_s = 50;
-  o.f_max_hz = 20;
-  o.window_m = 100;
-  o.clearance_m = 40;
+  MovingLoadOptions o = beam_passage_options();
   const double T = o.window_m / o.speed_m_s;
   AxleLoadHistory h;
   h.dt_s = 1e-2;
@@ -252,7 +250,7 @@ TEST_CASE("dynamic moving loads: the optional interpolation in omega converges a
     return r.passage.rail_displacement_m;
   };
   const auto exact = rail(1), coarse = rail(16), fine = rail(8);
-  const double e_coarse = max_diff(coarse, exact), e_fine = max_diff(fine, exact);
+  const double e_coarse = max_abs_difference(coarse, exact), e_fine = max_abs_difference(fine, exact);
   INFO("errors " << e_coarse / max_abs(exact) << " (K = 16), " << e_fine / max_abs(exact) << " (K = 8)");
   CHECK(e_fine > 0);
   CHECK(std::log2(e_coarse / e_fine) > 3);
@@ -284,11 +282,11 @@ TEST_CASE("dynamic moving loads: on a soil the ground velocity is minus the time
   auto du = fft.inverse(U);
   std::vector<double> minus_du(N);
   for (std::size_t j = 0; j < N; ++j) minus_du[j] = -du[j] / static_cast<double>(N);
-  CHECK(max_diff(v, minus_du) <= 1e-9 * max_abs(v));
+  CHECK(max_abs_difference(v, minus_du) <= 1e-9 * max_abs(v));
   // The harmonic carries a fair share of the field (else the check above
   // would not see a slip in its part): against the mean load alone.
   const auto mean_only = dynamic_moving_load_response(model, axle, {}, o);
-  CHECK(max_diff(v, mean_only.passage.ground_velocity_m_s[0]) > 0.1 * max_abs(v));
+  CHECK(max_abs_difference(v, mean_only.passage.ground_velocity_m_s[0]) > 0.1 * max_abs(v));
 }
 
 TEST_CASE("dynamic moving loads: a clearance off the grid delays the records, so each force stays at its place",
@@ -302,11 +300,7 @@ TEST_CASE("dynamic moving loads: a clearance off the grid delays the records, so
   // is a phase error 2ωδ/v = 0.5 rad here.
   const auto model = beam_on_bed();
   const std::vector<AxleLoad> axle{{0.0, 0.0}};
-  MovingLoadOptions o;
-  o.speed_m_s = 50;
-  o.f_max_hz = 20;
-  o.window_m = 100;
-  o.clearance_m = 40;
+  MovingLoadOptions o = beam_passage_options();
   const WavenumberGrid g = dynamic_wavenumber_grid(model, axle, o);
   const double dxi = g.window_m / static_cast<double>(g.count), T = g.window_m / o.speed_m_s;
   const double on_grid = std::round(o.clearance_m / dxi) * dxi, delta = 0.4 * dxi;
@@ -320,7 +314,7 @@ TEST_CASE("dynamic moving loads: a clearance off the grid delays the records, so
   };
   const auto off = run(on_grid - delta, 0);
   const auto delayed = run(on_grid, delta / o.speed_m_s);
-  CHECK(max_diff(off, delayed) <= 1e-9 * max_abs(delayed));
+  CHECK(max_abs_difference(off, delayed) <= 1e-9 * max_abs(delayed));
   // And the delay matters at this size (the check sees a slip in it).
-  CHECK(max_diff(run(on_grid, 0), delayed) > 0.1 * max_abs(delayed));
+  CHECK(max_abs_difference(run(on_grid, 0), delayed) > 0.1 * max_abs(delayed));
 }
